@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(limbmpc VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(LIMBMPC_BUILD_TESTS "Build the ctest suite" ON)
+option(LIMBMPC_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
+
+# Every dependency is a Debian bookworm package found through its own CMake config.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
+
+add_library(limbmpc_warnings INTERFACE)
+target_compile_options(limbmpc_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# Provenance compiled into the binary: version, git commit and dirty flag,
+# refreshed on every build.
+set(LIMBMPC_GENERATED ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(limbmpc_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${LIMBMPC_GENERATED}/common/version.hpp -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${LIMBMPC_GENERATED}/common/version.hpp)
+
+add_subdirectory(src)
+
+if(LIMBMPC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(LIMBMPC_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

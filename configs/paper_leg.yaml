@@ -1,0 +1,31 @@
+# The paper's leg and paddles (Chow & Kemp, Sec. IV; values from the authors'
+# parameter file, see ../shared/reference). Every key here is also the
+# built-in default, so an empty file means the same.
+leg:
+  gravity: 9.81            # m/s^2 (the authors' code used 9.8)
+  links:                   # proximal to distal; angles are measured from horizontal
+    - name: thigh
+      length: 0.42672      # m
+      mass: 12.3           # kg
+      radius: 0.0618744    # m, cylinder radius: contacts lie this far below the axis
+      com_fraction: 0.5    # centre of mass as a fraction of length from the hip
+    - name: shank          # shin and foot together
+      length: 0.41402
+      mass: 4.95
+      radius: 0.0476123
+      com_fraction: 0.5
+
+paddles:                   # one impedance-controlled paddle per contact
+  - link: thigh
+    distance: 0.2          # m from the hip
+    stiffness: 1000        # N/m (K = k I)
+    damping: 600           # N s/m
+  - link: shank
+    distance: 0.198        # m from the knee
+    stiffness: 1000
+    damping: 600
+
+model:                     # the controller's own model of the leg
+  gravity_form: paper_eq20 # Eq. 20 as printed; energy_gradient is the consistent form
+  mass_scale: 1.0          # model masses = leg masses x this
+  length_scale: 1.0        # model lengths = leg lengths x this

@@ -1,0 +1,43 @@
+# Debian bookworm packages limbmpc needs, and a helper that installs the
+# missing ones (apt-get; sudo when not root). Sourced by the set-up scripts.
+
+# Build, test and run.
+LIMBMPC_BUILD_PACKAGES=(
+  cmake make g++ git pkg-config
+  libmujoco-dev libqhull-dev          # MuJoCo 2.2.2; its CMake config names qhull's headers
+  libeigen3-dev libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libpng-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri   # off-screen rendering
+)
+# Plots of the paper reproduction.
+LIMBMPC_PLOT_PACKAGES=(python3 python3-matplotlib python3-numpy)
+
+limbmpc_missing_packages() {
+  local p
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
+  done
+}
+
+limbmpc_ensure_packages() {
+  local missing
+  missing=$(limbmpc_missing_packages "$@")
+  [ -z "$missing" ] && return 0
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "need root or sudo to install: $missing" >&2; return 1; }
+    sudo="sudo"
+  fi
+  echo "installing: $missing" >&2
+  # shellcheck disable=SC2086
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  # shellcheck disable=SC2086
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing
+}
+
+# Configure and build into $1 (default build/) with every core.
+limbmpc_build() {
+  local dir=${1:-build}
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release
+  cmake --build "$dir" -j"$(nproc)"
+}

@@ -1,0 +1,26 @@
+# One library per layer; each links only the layers before it.
+function(limbmpc_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE limbmpc_warnings)
+endfunction()
+
+limbmpc_library(limbmpc_common
+  SOURCES common/yaml_reader.cpp common/json_writer.cpp
+  DEPS Eigen3::Eigen yaml-cpp)
+add_dependencies(limbmpc_common limbmpc_version)
+target_include_directories(limbmpc_common PUBLIC ${LIMBMPC_GENERATED})
+
+limbmpc_library(limbmpc_limb
+  SOURCES limb/limb_params.cpp limb/limb_model.cpp limb/passive_moment.cpp
+          limb/linearisation.cpp limb/equilibrium.cpp
+  DEPS Eigen3::Eigen)
+
+limbmpc_library(limbmpc_experiment
+  SOURCES experiment/config.cpp
+  DEPS limbmpc_limb limbmpc_common)
+
+add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp)
+target_link_libraries(limbmpc PRIVATE limbmpc_experiment CLI11::CLI11 limbmpc_warnings)
+set_target_properties(limbmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,23 @@
+// Each subcommand registers itself on the root CLI11 app and runs through
+// a callback that returns the process exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace limbmpc::cli {
+
+// Exit codes shared by all subcommands.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;     // the computation ran and failed
+inline constexpr int kExitBadInput = 2;    // config, file or argument errors
+
+// A registered subcommand and what to run when it was chosen.
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+Command add_model_command(CLI::App& app);
+
+}  // namespace limbmpc::cli

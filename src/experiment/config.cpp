@@ -1,0 +1,137 @@
+#include "experiment/config.hpp"
+
+#include "common/yaml_reader.hpp"
+
+namespace limbmpc::experiment {
+namespace {
+
+using yaml::Range;
+using yaml::Reader;
+
+void read_leg(Reader r, LegConfig& leg) {
+  r.read("gravity", leg.gravity, Range::non_negative());
+  if (r.has("links")) {
+    leg.links.clear();
+    for (Reader item : r.list_of_maps("links")) {
+      limb::LinkParams link;
+      item.read("name", link.name);
+      if (link.name.empty()) item.fail("name", "every link needs a name");
+      for (const auto& other : leg.links)
+        if (other.name == link.name) item.fail("name", "link name '" + link.name + "' is used twice");
+      item.read("length", link.length, Range::positive());
+      item.read("mass", link.mass, Range::positive());
+      item.read("radius", link.radius, Range::non_negative());
+      item.read("com_fraction", link.com_fraction, Range::closed(0.0, 1.0));
+      item.done();  // a misspelt key explains a missing one, so report it first
+      if (!(link.length > 0.0)) item.fail("length", "is required and must be > 0");
+      if (!(link.mass > 0.0)) item.fail("mass", "is required and must be > 0");
+      leg.links.push_back(link);
+    }
+    if (leg.links.empty()) r.fail("links", "needs at least one link");
+    if (static_cast<int>(leg.links.size()) > limb::kMaxJoints)
+      r.fail("links", "at most " + std::to_string(limb::kMaxJoints) + " links are supported");
+  } else {
+    r.raw("links");
+  }
+  r.done();
+}
+
+int link_index(const std::vector<limb::LinkParams>& links, const std::string& name) {
+  for (std::size_t k = 0; k < links.size(); ++k)
+    if (links[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+void read_paddles(Reader& top, const LegConfig& leg, std::vector<PaddleConfig>& paddles) {
+  if (!top.has("paddles")) {
+    top.raw("paddles");
+  } else {
+    paddles.clear();
+    for (Reader item : top.list_of_maps("paddles")) {
+      PaddleConfig p;
+      item.read("link", p.link);
+      item.read("distance", p.distance, Range::non_negative());
+      item.read("stiffness", p.stiffness, Range::positive());
+      item.read("damping", p.damping, Range::non_negative());
+      item.done();
+      const int k = link_index(leg.links, p.link);
+      if (k < 0) item.fail("link", "names no link of leg.links ('" + p.link + "')");
+      if (p.distance > leg.links[k].length)
+        item.fail("distance", "lies beyond the end of link '" + p.link + "' (length " +
+                                  std::to_string(leg.links[k].length) + " m)");
+      paddles.push_back(p);
+    }
+    if (paddles.empty()) top.fail("paddles", "needs at least one paddle");
+    if (static_cast<int>(paddles.size()) > limb::kMaxContacts)
+      top.fail("paddles", "at most " + std::to_string(limb::kMaxContacts) + " are supported");
+  }
+  // The defaults name thigh and shank; a user-defined leg must keep them valid.
+  for (const auto& p : paddles) {
+    const int k = link_index(leg.links, p.link);
+    if (k < 0 || p.distance > leg.links[k].length)
+      top.fail("paddles", "paddle on '" + p.link + "' does not fit leg.links; set paddles too");
+  }
+}
+
+void read_model(Reader r, ModelConfig& model) {
+  std::string form = limb::to_string(model.gravity_form);
+  r.read_choice("gravity_form", form, {"paper_eq20", "energy_gradient"});
+  model.gravity_form =
+      form == "paper_eq20" ? limb::GravityForm::paper_eq20 : limb::GravityForm::energy_gradient;
+  r.read("mass_scale", model.mass_scale, Range::positive());
+  r.read("length_scale", model.length_scale, Range::positive());
+  r.done();
+}
+
+Config read_config(const YAML::Node& root, const std::string& name) {
+  Config config;
+  Reader top(root, name);
+  read_leg(top.map("leg"), config.leg);
+  read_paddles(top, config.leg, config.paddles);
+  read_model(top.map("model"), config.model);
+  top.done();
+  return config;
+}
+
+limb::LimbParams limb_from(const Config& config, double mass_scale, double length_scale,
+                           limb::GravityForm form) {
+  limb::LimbParams p;
+  p.gravity = config.leg.gravity;
+  p.gravity_form = form;
+  for (auto link : config.leg.links) {
+    link.mass *= mass_scale;
+    link.length *= length_scale;
+    p.links.push_back(link);
+  }
+  for (const auto& paddle : config.paddles) {
+    limb::ContactParams c;
+    c.link = link_index(config.leg.links, paddle.link);
+    // The controller measures contact positions, so the paddle sits at the
+    // same distance along its link in the model whatever the length scale,
+    // clamped to the model link's length.
+    c.distance = std::min(paddle.distance, p.links[c.link].length);
+    c.stiffness = limb::Mat2::Identity() * paddle.stiffness;
+    p.contacts.push_back(c);
+  }
+  limb::validate(p);
+  return p;
+}
+
+}  // namespace
+
+Config load_config(const std::string& path) { return read_config(yaml::load_file(path), path); }
+
+Config parse_config(const std::string& text, const std::string& name) {
+  return read_config(yaml::load_string(text, name), name);
+}
+
+limb::LimbParams world_limb(const Config& config) {
+  return limb_from(config, 1.0, 1.0, limb::GravityForm::energy_gradient);
+}
+
+limb::LimbParams controller_limb(const Config& config) {
+  return limb_from(config, config.model.mass_scale, config.model.length_scale,
+                   config.model.gravity_form);
+}
+
+}  // namespace limbmpc::experiment

@@ -1,0 +1,45 @@
+// Static equilibrium of the quasistatic model (Eq. 14):
+//   g(q) + h(q) = J^T K (x_eq - x(q)).
+#pragma once
+
+#include "limb/limb_model.hpp"
+
+namespace limbmpc::limb {
+
+enum class JacobianMode {
+  full,    // J = J(q) everywhere: the true static balance of the chain
+  frozen,  // J held at its value at the initial guess, as Eq. 14 is written;
+           // its derivative in x_eq is exactly Eq. 17
+};
+
+struct EquilibriumOptions {
+  JacobianMode jacobian = JacobianMode::full;
+  double residual_tolerance = 1e-11;  // N m, infinity norm of the balance
+  int max_iterations = 100;
+};
+
+struct EquilibriumResult {
+  JointVector q;
+  double residual = 0.0;  // infinity norm at q
+  int iterations = 0;
+  bool converged = false;
+};
+
+// Damped Newton from q_guess with a backtracking line search on the residual.
+EquilibriumResult solve_equilibrium(const LimbModel& model, const ContactVector& x_eq,
+                                    const JointVector& q_guess,
+                                    const EquilibriumOptions& options = {});
+
+// Residual g + h - J^T K (x_eq - x(q)) with J = J(q_jacobian).
+JointVector equilibrium_residual(const LimbModel& model, const ContactVector& x_eq,
+                                 const JointVector& q, const JointVector& q_jacobian);
+
+// The smallest contact force (2-norm) that balances g + h at q: f = pinv(J^T)(g + h).
+ContactVector minimum_norm_holding_force(const LimbModel& model, const JointVector& q);
+
+// Equilibrium positions that hold the limb at q with contact forces f:
+// x_eq = x(q) + K^-1 f. Used to place the paddles.
+ContactVector equilibrium_positions(const LimbModel& model, const JointVector& q,
+                                    const ContactVector& f);
+
+}  // namespace limbmpc::limb

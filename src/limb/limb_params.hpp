@@ -1,0 +1,59 @@
+// Parameters of the quasistatic planar limb (paper Sec. III-A, IV-A).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "limb/limb_types.hpp"
+#include "limb/passive_moment.hpp"
+
+namespace limbmpc::limb {
+
+// One rigid link, modelled as a cylinder (a rectangle in the plane).
+struct LinkParams {
+  std::string name;
+  double length = 0.0;        // m, proximal joint to distal joint
+  double mass = 0.0;          // kg
+  double com_fraction = 0.5;  // centre of mass as a fraction of length from the proximal joint
+  double radius = 0.0;        // m, contact surface lies this far below the link axis
+};
+
+// A point contact on the underside of a link, with the stiffness of the
+// Cartesian impedance that presses on it (Eq. 3).
+struct ContactParams {
+  int link = 0;               // index into LimbParams::links
+  double distance = 0.0;      // m along the link from its proximal joint
+  Mat2 stiffness = Mat2::Identity() * 1000.0;  // K_i, N/m
+};
+
+// How g(q) is formed.
+//  paper_eq20:      Eq. 20 as printed and as the authors' code used it: row i is
+//                   the gravity moment about joint i of all links distal to it
+//                   (a joint torque), paired with Jacobians in absolute angles.
+//  energy_gradient: dU/dq in the same absolute angles as the Jacobians, so that
+//                   g = J^T f is the true static balance of the chain.
+// Both forms agree on the last row; the first rows differ by the moments of
+// the distal links' weights. See README "Limb model".
+enum class GravityForm { paper_eq20, energy_gradient };
+
+struct LimbParams {
+  std::vector<LinkParams> links;
+  std::vector<ContactParams> contacts;
+  double gravity = 9.81;  // m/s^2
+  GravityForm gravity_form = GravityForm::paper_eq20;
+  // h(q): passive joint moments (Eq. 5). Null means h = 0, the paper's ragdoll.
+  std::shared_ptr<const PassiveMoment> passive;
+};
+
+// The paper's leg: thigh and shank (with foot) of a 50th-percentile male,
+// contacts 0.2 m from the hip and 0.198 m from the knee, K = 1000 N/m.
+LimbParams paper_leg();
+
+// Throws std::invalid_argument naming the offending field when a value is
+// non-physical (non-positive mass or length, contact off its link, ...).
+void validate(const LimbParams& params);
+
+const char* to_string(GravityForm form);
+
+}  // namespace limbmpc::limb

@@ -1,0 +1,90 @@
+// `limbmpc model` end to end: JSON content, and errors with exit codes.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "experiment/config.hpp"
+#include "limb/linearisation.hpp"
+#include "support/run_command.hpp"
+
+namespace limbmpc {
+namespace {
+
+using testing::run_limbmpc;
+using testing::TempDir;
+using testing::write_text;
+
+Eigen::MatrixXd matrix(const YAML::Node& rows) {
+  Eigen::MatrixXd m(rows.size(), rows[0].size());
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t c = 0; c < rows[r].size(); ++c) m(r, c) = rows[r][c].as<double>();
+  return m;
+}
+
+TEST(CliModel, PrintsTheLinearisationAsJson) {
+  const auto r = run_limbmpc("model --q 0.628,0.385");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const YAML::Node json = YAML::Load(r.out);  // JSON is valid YAML flow syntax
+
+  const limb::LimbModel model(experiment::controller_limb(experiment::Config{}));
+  limb::JointVector q(2);
+  q << 0.628, 0.385;
+  const limb::Linearisation lin = limb::linearise(model, q);
+  // Shortest round-trip printing: the JSON reproduces the doubles exactly.
+  EXPECT_EQ(matrix(json["dq_dxeq"]), Eigen::MatrixXd(lin.dq_dxeq));
+  EXPECT_EQ(matrix(json["df_dxeq"]), Eigen::MatrixXd(lin.df_dxeq));
+  EXPECT_EQ(matrix(json["J"]), Eigen::MatrixXd(model.contact_jacobian(q)));
+  EXPECT_EQ(matrix(json["dg_dq"]), Eigen::MatrixXd(model.gravity_jacobian(q)));
+  EXPECT_EQ(json["g"][0].as<double>(), model.gravity(q)[0]);
+  EXPECT_EQ(json["x"].size(), 2u);
+  EXPECT_EQ(json["x"][1][0].as<double>(), model.contact_points(q)[2]);
+  EXPECT_EQ(json["normals"][0][1].as<double>(), model.contact_normals(q)[1]);
+  EXPECT_EQ(json["tangents"][1][0].as<double>(), model.contact_tangents(q)[2]);
+  EXPECT_EQ(json["parameters"]["links"][0]["mass"].as<double>(), 12.3);
+  EXPECT_EQ(json["parameters"]["gravity_form"].as<std::string>(), "paper_eq20");
+}
+
+TEST(CliModel, UsesTheConfigsParameters) {
+  TempDir dir;
+  write_text(dir / "c.yaml",
+             "leg:\n  gravity: 9.8\n"
+             "paddles:\n  - {link: thigh, distance: 0.25, stiffness: 2000}\n"
+             "  - {link: shank, distance: 0.15, stiffness: 500}\n"
+             "model: {mass_scale: 1.15}\n");
+  const auto r = run_limbmpc("model --config '" + (dir / "c.yaml").string() + "' --q 0.4,-0.2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const YAML::Node json = YAML::Load(r.out);
+  EXPECT_DOUBLE_EQ(json["parameters"]["links"][0]["mass"].as<double>(), 12.3 * 1.15);
+  EXPECT_DOUBLE_EQ(json["parameters"]["contacts"][1]["distance"].as<double>(), 0.15);
+  EXPECT_DOUBLE_EQ(json["parameters"]["contacts"][0]["stiffness"][0][0].as<double>(), 2000.0);
+  EXPECT_DOUBLE_EQ(json["parameters"]["gravity"].as<double>(), 9.8);
+}
+
+TEST(CliModel, BadConfigNamesFileLineAndKeyAndExitsTwo) {
+  TempDir dir;
+  write_text(dir / "bad.yaml", "leg:\n  links:\n    - {name: thigh, length: 0.4, mass: -3, radius: 0.06}\n");
+  const auto r = run_limbmpc("model --config '" + (dir / "bad.yaml").string() + "' --q 0.2,-0.1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find("bad.yaml:3:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("leg.links[0].mass"), std::string::npos) << r.err;
+}
+
+TEST(CliModel, WrongNumberOfAnglesExitsTwo) {
+  const auto r = run_limbmpc("model --q 0.2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--q needs 2 angles"), std::string::npos) << r.err;
+  EXPECT_EQ(run_limbmpc("model --q 0.2,abc").exit_code, 2);
+  EXPECT_EQ(run_limbmpc("model").exit_code, 2);
+}
+
+TEST(CliModel, SingularConfigurationExitsOneWithTheConditionNumber) {
+  TempDir dir;
+  write_text(dir / "one_paddle.yaml", "paddles:\n  - {link: thigh, distance: 0.2}\n");
+  const auto r = run_limbmpc("model --config '" + (dir / "one_paddle.yaml").string() + "' --q 0.3,0");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find("condition number"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace limbmpc

@@ -1,0 +1,4 @@
+# expect: paddles: paddle on 'shank' does not fit leg.links; set paddles too
+leg:
+  links:
+    - {name: thigh, length: 0.4, mass: 12, radius: 0.06}

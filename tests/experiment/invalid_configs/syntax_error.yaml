@@ -1,0 +1,3 @@
+# expect: YAML syntax error
+leg:
+  links: [ {name: thigh

@@ -1,0 +1,3 @@
+# expect: <top>: expected a mapping of keys
+- 1
+- 2

@@ -1,0 +1,3 @@
+# expect: :3:10: leg.links: expected a list
+leg:
+  links: {name: thigh}

@@ -1,0 +1,2 @@
+# expect: :2:8: model: expected a mapping of keys
+model: 3

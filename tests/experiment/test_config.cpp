@@ -1,0 +1,106 @@
+// Config loading: the paper's defaults, and a corpus of broken configs that
+// must each fail with a message naming file, line, column and key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "common/yaml_reader.hpp"
+#include "experiment/config.hpp"
+
+namespace limbmpc::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Config, DefaultsAreThePapersLeg) {
+  const Config c = parse_config("", "empty.yaml");
+  ASSERT_EQ(c.leg.links.size(), 2u);
+  EXPECT_EQ(c.leg.links[0].name, "thigh");
+  EXPECT_DOUBLE_EQ(c.leg.links[0].mass, 12.3);
+  EXPECT_DOUBLE_EQ(c.leg.links[0].length, 0.42672);
+  EXPECT_DOUBLE_EQ(c.leg.links[0].radius, 0.0618744);
+  EXPECT_DOUBLE_EQ(c.leg.links[1].mass, 4.95);
+  EXPECT_DOUBLE_EQ(c.leg.links[1].length, 0.41402);
+  EXPECT_DOUBLE_EQ(c.leg.links[1].radius, 0.0476123);
+  EXPECT_DOUBLE_EQ(c.leg.gravity, 9.81);
+  ASSERT_EQ(c.paddles.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.paddles[0].distance, 0.2);
+  EXPECT_DOUBLE_EQ(c.paddles[1].distance, 0.198);
+  EXPECT_DOUBLE_EQ(c.paddles[0].stiffness, 1000.0);
+  EXPECT_EQ(c.model.gravity_form, limb::GravityForm::paper_eq20);
+}
+
+TEST(Config, ShippedLegConfigEqualsTheDefaults) {
+  const Config c = load_config(LIMBMPC_SOURCE_DIR "/configs/paper_leg.yaml");
+  const limb::LimbParams a = controller_limb(c), b = controller_limb(Config{});
+  ASSERT_EQ(a.links.size(), b.links.size());
+  for (std::size_t k = 0; k < a.links.size(); ++k) {
+    EXPECT_DOUBLE_EQ(a.links[k].mass, b.links[k].mass);
+    EXPECT_DOUBLE_EQ(a.links[k].length, b.links[k].length);
+    EXPECT_DOUBLE_EQ(a.links[k].radius, b.links[k].radius);
+  }
+}
+
+TEST(Config, ControllerModelScalesTheLeg) {
+  const Config c = parse_config(
+      "model: {mass_scale: 0.85, length_scale: 1.15, gravity_form: energy_gradient}\n"
+      "paddles:\n  - {link: thigh, distance: 0.2, stiffness: 500}\n"
+      "  - {link: shank, distance: 0.198, stiffness: 2000}\n",
+      "scaled.yaml");
+  const limb::LimbParams model = controller_limb(c), world = world_limb(c);
+  EXPECT_DOUBLE_EQ(model.links[0].mass, 12.3 * 0.85);
+  EXPECT_DOUBLE_EQ(model.links[1].length, 0.41402 * 1.15);
+  EXPECT_DOUBLE_EQ(world.links[0].mass, 12.3);
+  EXPECT_EQ(model.gravity_form, limb::GravityForm::energy_gradient);
+  EXPECT_DOUBLE_EQ(model.contacts[0].stiffness(0, 0), 500.0);
+  EXPECT_DOUBLE_EQ(model.contacts[1].stiffness(1, 1), 2000.0);
+  EXPECT_DOUBLE_EQ(model.contacts[1].stiffness(0, 1), 0.0);
+}
+
+TEST(Config, ThreeLinkChainIsAccepted) {
+  const Config c = parse_config(
+      "leg:\n  links:\n"
+      "    - {name: upper, length: 0.3, mass: 2.0, radius: 0.04}\n"
+      "    - {name: fore, length: 0.25, mass: 1.4, radius: 0.03, com_fraction: 0.43}\n"
+      "    - {name: hand, length: 0.1, mass: 0.5, radius: 0.02}\n"
+      "paddles:\n  - {link: upper, distance: 0.15}\n  - {link: hand, distance: 0.05}\n",
+      "arm.yaml");
+  EXPECT_EQ(controller_limb(c).links.size(), 3u);
+  EXPECT_EQ(controller_limb(c).contacts[1].link, 2);
+}
+
+// Each file's first line reads "# expect: <substring of the error>".
+TEST(Config, EveryBrokenConfigFailsWithFileLineAndKey) {
+  const fs::path dir = fs::path(LIMBMPC_SOURCE_DIR) / "tests/experiment/invalid_configs";
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::ifstream in(entry.path());
+    std::string first;
+    std::getline(in, first);
+    const std::string marker = "# expect: ";
+    ASSERT_EQ(first.rfind(marker, 0), 0u) << entry.path() << " lacks an expect line";
+    const std::string expected = first.substr(marker.size());
+    ++count;
+    try {
+      load_config(entry.path().string());
+      ADD_FAILURE() << entry.path().filename() << " was accepted";
+    } catch (const yaml::ConfigError& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(entry.path().string(), 0), 0u)
+          << "message does not start with the file name: " << message;
+      EXPECT_NE(message.find(expected), std::string::npos)
+          << entry.path().filename() << "\n  expected: " << expected << "\n  got:      " << message;
+    }
+  }
+  EXPECT_GE(count, 20);
+}
+
+TEST(Config, MissingFileIsAConfigError) {
+  EXPECT_THROW(load_config("/nonexistent/limbmpc.yaml"), yaml::ConfigError);
+}
+
+}  // namespace
+}  // namespace limbmpc::experiment
