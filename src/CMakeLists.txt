@@ -17,6 +17,14 @@ limbmpc_library(limbmpc_limb
           limb/linearisation.cpp limb/equilibrium.cpp
   DEPS Eigen3::Eigen)
 
+limbmpc_library(limbmpc_qp
+  SOURCES qp/problem.cpp qp/active_set_solver.cpp qp/kkt.cpp
+  DEPS Eigen3::Eigen)
+
+limbmpc_library(limbmpc_mpc
+  SOURCES mpc/fig2_qp.cpp
+  DEPS limbmpc_limb limbmpc_qp)
+
 limbmpc_library(limbmpc_experiment
   SOURCES experiment/config.cpp
   DEPS limbmpc_limb limbmpc_common)

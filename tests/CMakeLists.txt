@@ -10,6 +10,15 @@ function(limbmpc_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# Shared by tests and benchmarks: an exact reference QP solver and problem generators.
+add_library(limbmpc_testsupport STATIC support/reference_qp.cpp support/qp_generators.cpp)
+target_include_directories(limbmpc_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(limbmpc_testsupport PUBLIC limbmpc_mpc PRIVATE limbmpc_warnings)
+
+limbmpc_test(test_qp
+  SOURCES qp/test_known_problems.cpp qp/test_random_problems.cpp qp/test_solver_behaviour.cpp
+  DEPS limbmpc_qp limbmpc_testsupport)
+
 limbmpc_test(test_limb
   SOURCES limb/test_kinematics.cpp limb/test_gravity.cpp limb/test_linearisation.cpp
   DEPS limbmpc_limb)

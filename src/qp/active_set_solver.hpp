@@ -1,0 +1,112 @@
+// A dual active-set QP solver (Goldfarb & Idnani, 1983) for small dense
+// problems, with warm starts, written for the MPC's 4-variable QPs but
+// general in size.
+//
+// Method. The problem is first equilibrated: x = D x~ with D = diag(H)^-1/2
+// (Jacobi scaling), and every constraint row is normalised to unit length in
+// the scaled variables, so that tolerances are relative. Starting from the
+// unconstrained minimum, the most violated constraint is added at each step;
+// dual steps drop constraints whose multipliers would turn negative. The
+// factorisation J = L^-T Q, J'N = [R; 0] (L the Cholesky factor of H, N the
+// active normals) is updated by Givens rotations on every add and drop, and
+// x and the multipliers are recomputed from it at the end so that no drift
+// from incremental updates remains.
+//
+// A linearly dependent candidate (||J2'n|| <= dependency_tolerance ||J'n||)
+// takes a pure dual step; if no active multiplier limits that step the
+// problem is infeasible. Ties are broken by lowest constraint index, so
+// results are deterministic.
+//
+// Warm start: the given active set is factorised directly (dependent members
+// are skipped), x and the multipliers are computed in closed form, and
+// members with negative multipliers are dropped one at a time. That leaves a
+// dual-feasible start for the main loop, which finishes at once when the
+// guess was right.
+//
+// Semidefinite H: a proximal-point outer loop solves
+//   min 1/2 x'(H + rho I)x + (g - rho x_k)'x
+// repeatedly, each solve warm-started from the last active set, until x
+// stops moving (x_k converges to a solution of the original problem);
+// rho = proximal_weight on the unit scaled diagonal.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "qp/problem.hpp"
+#include "qp/result.hpp"
+
+namespace limbmpc::qp {
+
+struct ActiveSetOptions {
+  double feasibility_tolerance = 1e-10;  // scaled, relative to max(1, |bound|)
+  double dependency_tolerance = 1e-11;
+  int max_iterations = 0;                // 0 picks 10 (n + m) + 100
+  double proximal_weight = 1e-6;
+  int max_proximal_iterations = 2000;
+  double proximal_tolerance = 1e-14;     // relative change of x that ends the outer loop
+};
+
+class ActiveSetSolver {
+ public:
+  explicit ActiveSetSolver(ActiveSetOptions options = {}) : options_(options) {}
+
+  // Solves into `out`, reusing its storage: repeated solves of problems of
+  // the same size do not allocate.
+  void solve(const Problem& problem, Result& out, const ActiveSet* warm = nullptr);
+  Result solve(const Problem& problem, const ActiveSet* warm = nullptr) {
+    Result r;
+    solve(problem, r, warm);
+    return r;
+  }
+
+  const ActiveSetOptions& options() const { return options_; }
+
+ private:
+  // A half-constraint: constraint c (row c < m, bound c - m otherwise) on its
+  // lower (normal +a, bound l) or upper side (normal -a, bound -u).
+  static int id(int constraint, bool upper) { return 2 * constraint + (upper ? 1 : 0); }
+  static int constraint_of(int id) { return id / 2; }
+  static bool upper_of(int id) { return (id & 1) != 0; }
+
+  void prepare(const Problem& problem);
+  bool factorise(const Eigen::MatrixXd& h);
+  Status solve_strict(const Eigen::VectorXd& g, const ActiveSet* warm);
+  Status solve_semidefinite(const ActiveSet* warm);
+  void write_result(const Problem& problem, Status status, Result& out) const;
+
+  // Normal'x - bound of half-constraint k at the current x.
+  double slack(int k) const;
+  double bound(int k) const;
+  double tolerance(int k) const;
+  bool is_equality(int constraint) const { return kind_[constraint] == Kind::equality; }
+  void dual_direction(int k);  // d = J'n_k
+  void add_constraint(int k);  // uses d_
+  void drop_constraint(int position);
+  void solve_from_factorisation(const Eigen::VectorXd& g);
+  ActiveSet current_active_set() const;
+
+  enum class Kind : unsigned char { none, inequality, equality };
+
+  ActiveSetOptions options_;
+  int n_ = 0, m_ = 0;
+  // Scaled problem.
+  Eigen::MatrixXd h_;      // D H D
+  Eigen::VectorXd g_;      // D g
+  Eigen::MatrixXd a_;      // unit rows of A D
+  Eigen::VectorXd lower_;  // per constraint (rows then bounds), scaled
+  Eigen::VectorXd upper_;
+  Eigen::VectorXd scale_;     // D
+  Eigen::VectorXd row_norm_;  // ||row of A D||
+  std::vector<Kind> kind_;
+  bool trivially_infeasible_ = false;
+  // Factorisation and iterate.
+  Eigen::MatrixXd chol_, j0_, j_, r_;
+  Eigen::VectorXd x_, ax_, d_, z_, rvec_, u_, w_, work_, g_prox_, x_prev_;
+  std::vector<int> active_;  // half-constraint ids, in factorisation order
+  int q_ = 0;
+  int iterations_ = 0;
+  int max_iterations_ = 0;
+};
+
+}  // namespace limbmpc::qp

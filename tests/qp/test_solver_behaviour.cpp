@@ -1,0 +1,154 @@
+// Status paths, warm starts and determinism of the active-set solver.
+#include <random>
+
+#include "qp/qp_test_support.hpp"
+#include "support/qp_generators.hpp"
+
+namespace limbmpc::qp {
+namespace {
+
+Problem box_problem() {
+  // min 1/2||x - (2, -3)||^2 in the box [-1, 1]^2: x = (1, -1).
+  Problem p;
+  p.H = Eigen::Matrix2d::Identity();
+  p.g = Eigen::Vector2d(-2.0, 3.0);
+  p.A.resize(0, 2);
+  p.l.resize(0);
+  p.u.resize(0);
+  p.lb = Eigen::Vector2d::Constant(-1.0);
+  p.ub = Eigen::Vector2d::Constant(1.0);
+  return p;
+}
+
+TEST(SolverBehaviour, BoxConstrainedMultipliersHaveTheDocumentedSigns) {
+  const Problem p = box_problem();
+  const Result r = ActiveSetSolver().solve(p);
+  ASSERT_TRUE(satisfies_kkt(p, r));
+  EXPECT_DOUBLE_EQ(r.x[0], 1.0);
+  EXPECT_DOUBLE_EQ(r.x[1], -1.0);
+  EXPECT_NEAR(r.y_bounds[0], 1.0, 1e-14);   // upper bound active: positive
+  EXPECT_NEAR(r.y_bounds[1], -2.0, 1e-14);  // lower bound active: negative
+  ASSERT_EQ(r.active.size(), 2u);
+}
+
+TEST(SolverBehaviour, CorrectWarmStartFinishesInOneIteration) {
+  std::mt19937 rng(3);
+  ActiveSetSolver solver;
+  int checked = 0;
+  for (int i = 0; i < 500; ++i) {
+    const Problem p = testing::mpc_shaped_qp(rng);
+    const Result cold = solver.solve(p);
+    if (cold.status != Status::optimal) continue;
+    const Result warm = solver.solve(p, &cold.active);
+    ASSERT_EQ(warm.status, Status::optimal);
+    EXPECT_EQ(warm.iterations, 1);
+    EXPECT_LE((warm.x - cold.x).lpNorm<Eigen::Infinity>(), 1e-12 * std::max(1.0, cold.x.norm()));
+    ++checked;
+  }
+  EXPECT_GT(checked, 250);
+}
+
+TEST(SolverBehaviour, WrongWarmStartsStillReachTheOptimum) {
+  std::mt19937 rng(5);
+  ActiveSetSolver solver;
+  for (int i = 0; i < 500; ++i) {
+    const Problem p = testing::random_dense_qp(rng, 4, 8, 1e4, false);
+    const Result cold = solver.solve(p);
+    ASSERT_TRUE(satisfies_kkt(p, cold));
+    ActiveSet guess;
+    for (int k = 0; k < 4; ++k) guess.push_back({static_cast<int>(rng() % 12), rng() % 2 == 0});
+    guess.push_back({99, false});  // out of range: ignored
+    const Result warm = solver.solve(p, &guess);
+    ASSERT_TRUE(satisfies_kkt(p, warm));
+    EXPECT_LE((warm.x - cold.x).lpNorm<Eigen::Infinity>(), 1e-9 * std::max(1.0, cold.x.norm()));
+  }
+}
+
+TEST(SolverBehaviour, IterationCapIsReported) {
+  std::mt19937 rng(23);
+  ActiveSetOptions options;
+  options.max_iterations = 1;
+  int capped = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Problem p = testing::random_dense_qp(rng, 5, 10, 10.0, false);
+    const Result full = ActiveSetSolver().solve(p);
+    const Result r = ActiveSetSolver(options).solve(p);
+    if (full.iterations > 1) {
+      EXPECT_EQ(r.status, Status::max_iterations);
+      ++capped;
+    }
+  }
+  EXPECT_GT(capped, 20);
+}
+
+TEST(SolverBehaviour, NonConvexHessianIsRejected) {
+  Problem p = box_problem();
+  p.H(1, 1) = -1.0;
+  EXPECT_EQ(ActiveSetSolver().solve(p).status, Status::non_convex);
+}
+
+TEST(SolverBehaviour, UnboundedSemidefiniteProblemIsReported) {
+  // min -x1 + x2^2 with x1 free above.
+  Problem p;
+  p.H = Eigen::Vector2d(0.0, 2.0).asDiagonal();
+  p.g = Eigen::Vector2d(-1.0, 0.0);
+  p.A.resize(0, 2);
+  p.l.resize(0);
+  p.u.resize(0);
+  p.lb = Eigen::Vector2d(0.0, -1.0);
+  p.ub = Eigen::Vector2d(kInf, 1.0);
+  EXPECT_EQ(ActiveSetSolver().solve(p).status, Status::unbounded);
+}
+
+TEST(SolverBehaviour, LinearProgramThroughTheProximalPath) {
+  // min -x1 - 2 x2 s.t. x1 + x2 <= 4, x1 <= 3, x >= 0: x = (0, 4).
+  Problem p;
+  p.H = Eigen::Matrix2d::Zero();
+  p.g = Eigen::Vector2d(-1.0, -2.0);
+  p.A = Eigen::RowVector2d(1.0, 1.0);
+  p.l = Eigen::VectorXd::Constant(1, -kInf);
+  p.u = Eigen::VectorXd::Constant(1, 4.0);
+  p.lb = Eigen::Vector2d::Zero();
+  p.ub = Eigen::Vector2d(3.0, kInf);
+  const Result r = ActiveSetSolver().solve(p);
+  ASSERT_TRUE(satisfies_kkt(p, r));
+  EXPECT_NEAR(r.x[0], 0.0, 1e-9);
+  EXPECT_NEAR(r.x[1], 4.0, 1e-9);
+}
+
+TEST(SolverBehaviour, InvalidProblemsNameTheField) {
+  Problem p = box_problem();
+  p.lb[0] = 2.0;  // above ub
+  EXPECT_THROW(
+      {
+        try {
+          ActiveSetSolver().solve(p);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("lb"), std::string::npos);
+          throw;
+        }
+      },
+      std::invalid_argument);
+  Problem q = box_problem();
+  q.H(0, 1) = 1.0;  // not symmetric
+  EXPECT_THROW(ActiveSetSolver().solve(q), std::invalid_argument);
+  Problem r = box_problem();
+  r.g[0] = std::nan("");
+  EXPECT_THROW(ActiveSetSolver().solve(r), std::invalid_argument);
+}
+
+TEST(SolverBehaviour, SameProblemSameBitsAcrossSolverInstances) {
+  std::mt19937 rng(29);
+  ActiveSetSolver reused;
+  for (int i = 0; i < 100; ++i) {
+    const Problem p = testing::mpc_shaped_qp(rng);
+    const Result a = reused.solve(p);
+    const Result b = ActiveSetSolver().solve(p);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+  }
+}
+
+}  // namespace
+}  // namespace limbmpc::qp

@@ -1,0 +1,223 @@
+#include "support/qp_generators.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <cmath>
+
+#include "limb/equilibrium.hpp"
+#include "limb/linearisation.hpp"
+
+namespace limbmpc::testing {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double uniform(std::mt19937& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+double log_uniform(std::mt19937& rng, double lo, double hi) {
+  return std::exp(uniform(rng, std::log(lo), std::log(hi)));
+}
+Eigen::MatrixXd random_matrix(std::mt19937& rng, int r, int c) {
+  Eigen::MatrixXd m(r, c);
+  for (int i = 0; i < r; ++i)
+    for (int j = 0; j < c; ++j) m(i, j) = uniform(rng, -1, 1);
+  return m;
+}
+Eigen::VectorXd random_vector(std::mt19937& rng, int n, double scale = 1.0) {
+  return random_matrix(rng, n, 1) * scale;
+}
+// Symmetric positive definite with eigenvalues spread log-uniformly over `condition`.
+Eigen::MatrixXd random_spd(std::mt19937& rng, int n, double condition) {
+  const Eigen::MatrixXd q = random_matrix(rng, n, n).householderQr().householderQ();
+  Eigen::VectorXd eig(n);
+  for (int i = 0; i < n; ++i) eig[i] = n == 1 ? 1.0 : std::pow(condition, -double(i) / (n - 1));
+  Eigen::MatrixXd h = q * eig.asDiagonal() * q.transpose();
+  return 0.5 * (h + h.transpose());
+}
+
+}  // namespace
+
+qp::Problem mpc_shaped_qp(std::mt19937& rng) {
+  limb::LimbParams world = limb::paper_leg();
+  world.gravity_form = limb::GravityForm::energy_gradient;
+  const double stiffness = std::array<double, 3>{500.0, 1000.0, 2000.0}[rng() % 3];
+  limb::LimbParams model_params = limb::paper_leg();
+  const double mass_scale = uniform(rng, 0.85, 1.15), length_scale = uniform(rng, 0.85, 1.15);
+  for (auto& link : model_params.links) {
+    link.mass *= mass_scale;
+    link.length *= length_scale;
+  }
+  for (auto& c : world.contacts) c.stiffness = limb::Mat2::Identity() * stiffness;
+  for (auto& c : model_params.contacts) {
+    c.stiffness = limb::Mat2::Identity() * stiffness;
+    c.distance = std::min(c.distance, model_params.links[c.link].length);
+  }
+  const limb::LimbModel truth(world), model(model_params);
+
+  mpc::QpInputs in;
+  in.q.resize(2);
+  in.q[0] = uniform(rng, 0.0, 1.6);
+  in.q[1] = in.q[0] + uniform(rng, -1.7, -0.02);
+  // Paddles push along the inward normal: solve J'(-N lambda) = g for the
+  // normal magnitudes, then perturb within (mostly) the friction cone.
+  const limb::ContactJacobian jac = truth.contact_jacobian(in.q);
+  const limb::ContactVector normals = truth.contact_normals(in.q);
+  Eigen::Matrix2d push;
+  for (int i = 0; i < 2; ++i) push.col(i) = -jac.middleRows(2 * i, 2).transpose() * normals.segment<2>(2 * i);
+  const Eigen::Vector2d lambda = push.partialPivLu().solve(Eigen::Vector2d(truth.gravity(in.q)));
+  const limb::ContactVector tangents = truth.contact_tangents(in.q);
+  in.force.resize(4);
+  for (int i = 0; i < 2; ++i) {
+    const double normal = lambda[i] + uniform(rng, -5, 5);
+    const double shear = uniform(rng, -0.2, 0.2) * std::abs(normal);
+    in.force.segment<2>(2 * i) = -normal * normals.segment<2>(2 * i) + shear * tangents.segment<2>(2 * i);
+  }
+  in.dq_des.resize(2);
+  in.dq_des << uniform(rng, -0.05, 0.05), uniform(rng, -0.05, 0.05);
+
+  mpc::CostWeights w;
+  w.alpha = log_uniform(rng, 1.0, 5e9);
+  w.beta = log_uniform(rng, 1.0, 1000.0);
+  w.gamma = log_uniform(rng, 0.1, 10.0);
+  limb::LinearisationOptions options;
+  options.max_condition_number = 1e12;
+  const limb::Linearisation lin = limb::linearise(model, in.q, options);
+  qp::Problem p;
+  mpc::assemble_fig2_qp(model, lin, in, w, mpc::QpLimits{}, p);
+  return p;
+}
+
+qp::Problem random_dense_qp(std::mt19937& rng, int n, int m, double condition, bool equalities) {
+  qp::Problem p;
+  p.H = random_spd(rng, n, condition) * log_uniform(rng, 1e-2, 1e4);
+  p.g = random_vector(rng, n, log_uniform(rng, 0.1, 100.0));
+  p.A = random_matrix(rng, m, n);
+  for (int i = 0; i < m; ++i) p.A.row(i) *= log_uniform(rng, 0.1, 10.0);
+  const Eigen::VectorXd feasible = random_vector(rng, n);
+  const Eigen::VectorXd ax = p.A * feasible;
+  p.l.resize(m);
+  p.u.resize(m);
+  for (int i = 0; i < m; ++i) {
+    const int kind = static_cast<int>(rng() % 6);
+    const double below = log_uniform(rng, 1e-3, 2.0), above = log_uniform(rng, 1e-3, 2.0);
+    p.l[i] = kind == 0 ? -kInf : ax[i] - below;
+    p.u[i] = kind == 1 ? kInf : ax[i] + above;
+    if (equalities && kind == 2 && i < n - 1) p.l[i] = p.u[i] = ax[i];
+  }
+  p.lb.resize(n);
+  p.ub.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const int kind = static_cast<int>(rng() % 4);
+    p.lb[j] = kind == 0 ? -kInf : feasible[j] - log_uniform(rng, 1e-2, 2.0);
+    p.ub[j] = kind == 1 ? kInf : feasible[j] + log_uniform(rng, 1e-2, 2.0);
+  }
+  return p;
+}
+
+KnownSolution degenerate_qp(std::mt19937& rng, int n, Degeneracy kind) {
+  // x* with constraints tight at x*: g is chosen so that H x* + g = sum of
+  // active normals times nonnegative multipliers (some exactly zero).
+  KnownSolution out;
+  qp::Problem& p = out.problem;
+  p.H = random_spd(rng, n, log_uniform(rng, 1.0, 1e4));
+  out.x = random_vector(rng, n);
+  const int base = std::max(1, n - 1);
+  Eigen::MatrixXd rows = random_matrix(rng, base, n);
+  std::vector<Eigen::RowVectorXd> tight;
+  for (int i = 0; i < base; ++i) tight.push_back(rows.row(i));
+  switch (kind) {
+    case Degeneracy::duplicate_rows:
+      tight.push_back(tight[0]);
+      tight.push_back(tight[0]);
+      break;
+    case Degeneracy::parallel_rows:
+      tight.push_back(3.7 * tight[0]);
+      if (base > 1) tight.push_back(0.25 * tight[1]);
+      break;
+    case Degeneracy::redundant_rows:  // tight combinations of tight rows
+      tight.push_back(tight[0] + (base > 1 ? tight[1] : tight[0]));
+      tight.push_back(0.5 * tight[0] + 2.0 * tight[base - 1]);
+      break;
+    case Degeneracy::crowded_vertex:  // 2n rows through one point
+      for (int i = 0; i < n + 1; ++i) tight.push_back(random_matrix(rng, 1, n));
+      break;
+  }
+  const int tight_count = static_cast<int>(tight.size());
+  const int slack_count = 3;
+  p.A.resize(tight_count + slack_count, n);
+  p.l.resize(tight_count + slack_count);
+  p.u.resize(tight_count + slack_count);
+  Eigen::VectorXd gradient = -p.H * out.x;  // -(H x*) + A'lambda... built below
+  for (int i = 0; i < tight_count; ++i) {
+    p.A.row(i) = tight[i];
+    const double v = tight[i].dot(out.x);
+    // Lower side tight; multiplier positive on some rows, zero on others.
+    p.l[i] = v;
+    p.u[i] = (i % 3 == 2) ? kInf : v + uniform(rng, 0.5, 2.0);
+    const double multiplier = (i % 2 == 0) ? uniform(rng, 0.1, 5.0) : 0.0;
+    gradient += multiplier * tight[i].transpose();  // H x + g = sum lambda a_i (lower sides)
+  }
+  for (int i = 0; i < slack_count; ++i) {
+    const int r = tight_count + i;
+    p.A.row(r) = random_matrix(rng, 1, n);
+    const double v = p.A.row(r).dot(out.x);
+    p.l[r] = v - uniform(rng, 0.5, 2.0);
+    p.u[r] = v + uniform(rng, 0.5, 2.0);
+  }
+  p.g = gradient;
+  return out;
+}
+
+KnownSolution semidefinite_qp(std::mt19937& rng, int n) {
+  KnownSolution out;
+  qp::Problem& p = out.problem;
+  const int rank = std::max(1, n / 2);
+  const Eigen::MatrixXd factor = random_matrix(rng, rank, n);
+  p.H = factor.transpose() * factor;
+  p.H = 0.5 * (p.H + p.H.transpose()).eval();
+  // A vertex: every variable at one of its bounds, all multipliers positive,
+  // so the solution is unique although H is singular.
+  out.x = random_vector(rng, n);
+  p.lb.resize(n);
+  p.ub.resize(n);
+  Eigen::VectorXd y_bounds(n);
+  for (int j = 0; j < n; ++j) {
+    const bool at_upper = rng() % 2 == 0;
+    const double width = uniform(rng, 0.5, 2.0);
+    p.lb[j] = at_upper ? out.x[j] - width : out.x[j];
+    p.ub[j] = at_upper ? out.x[j] : out.x[j] + width;
+    y_bounds[j] = (at_upper ? 1.0 : -1.0) * uniform(rng, 0.1, 3.0);
+  }
+  p.g = -p.H * out.x - y_bounds;  // H x + g + y_b = 0
+  p.A.resize(1, n);
+  p.A.row(0) = random_matrix(rng, 1, n);
+  const double v = p.A.row(0).dot(out.x);
+  p.l.resize(1);
+  p.u.resize(1);
+  p.l[0] = v - 1.0;
+  p.u[0] = v + 1.0;
+  return out;
+}
+
+qp::Problem infeasible_qp(std::mt19937& rng, int n, int m) {
+  qp::Problem p = random_dense_qp(rng, n, m, 100.0, false);
+  const int k = std::min(m - 1, std::max(1, n));
+  Eigen::RowVectorXd combination = Eigen::RowVectorXd::Zero(n);
+  double bound_sum = 0.0;
+  for (int i = 0; i < k; ++i) {
+    const double lambda = uniform(rng, 0.2, 2.0);
+    p.u[i] = kInf;
+    if (!std::isfinite(p.l[i])) p.l[i] = uniform(rng, -1, 1);
+    combination += lambda * p.A.row(i);
+    bound_sum += lambda * p.l[i];
+  }
+  // Row k: -combination >= -bound_sum + margin, so sum lambda_i a_i'x + a_k'x = 0
+  // would need to be >= margin > 0.
+  p.A.row(k) = -combination;
+  p.l[k] = -bound_sum + uniform(rng, 0.1, 1.0);
+  p.u[k] = kInf;
+  return p;
+}
+
+}  // namespace limbmpc::testing

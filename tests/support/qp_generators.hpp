@@ -1,0 +1,36 @@
+// Random QP families for tests and benchmarks.
+#pragma once
+
+#include <random>
+
+#include "mpc/fig2_qp.hpp"
+#include "qp/problem.hpp"
+
+namespace limbmpc::testing {
+
+// The Fig. 2 QP at a random leg state: random pose within the joint limits,
+// random stiffness, model mass/length error, forces near those that hold the
+// true leg, desired step, and weights alpha in [1, 5e9] (log-uniform).
+qp::Problem mpc_shaped_qp(std::mt19937& rng);
+
+// Strictly convex, feasible by construction: a random point satisfies every
+// row and bound; condition of H up to `condition`; some bounds infinite,
+// some rows equalities when `equalities` is set.
+qp::Problem random_dense_qp(std::mt19937& rng, int n, int m, double condition, bool equalities);
+
+// Problems whose solution x* is known by construction (a KKT point with
+// chosen multipliers); the families are degenerate on purpose.
+struct KnownSolution {
+  qp::Problem problem;
+  Eigen::VectorXd x;
+};
+enum class Degeneracy { duplicate_rows, parallel_rows, redundant_rows, crowded_vertex };
+KnownSolution degenerate_qp(std::mt19937& rng, int n, Degeneracy kind);
+// Positive semidefinite H (rank < n), unique solution at a vertex.
+KnownSolution semidefinite_qp(std::mt19937& rng, int n);
+
+// Infeasible by a Farkas certificate: a positive combination of rows is zero
+// while the same combination of their lower bounds is positive.
+qp::Problem infeasible_qp(std::mt19937& rng, int n, int m);
+
+}  // namespace limbmpc::testing
