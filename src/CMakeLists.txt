@@ -18,8 +18,9 @@ limbmpc_library(limbmpc_limb
   DEPS Eigen3::Eigen)
 
 limbmpc_library(limbmpc_qp
-  SOURCES qp/problem.cpp qp/active_set_solver.cpp qp/kkt.cpp
-  DEPS Eigen3::Eigen)
+  SOURCES qp/problem.cpp qp/active_set_solver.cpp qp/kkt.cpp qp/solver.cpp
+          qp/nlopt_solver.cpp qp/soft_constraints.cpp
+  DEPS Eigen3::Eigen NLopt::nlopt_cxx)
 
 limbmpc_library(limbmpc_mpc
   SOURCES mpc/fig2_qp.cpp
@@ -29,6 +30,6 @@ limbmpc_library(limbmpc_experiment
   SOURCES experiment/config.cpp
   DEPS limbmpc_limb limbmpc_common)
 
-add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp)
-target_link_libraries(limbmpc PRIVATE limbmpc_experiment CLI11::CLI11 limbmpc_warnings)
+add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp cli/cmd_qp.cpp cli/qp_file.cpp)
+target_link_libraries(limbmpc PRIVATE limbmpc_experiment limbmpc_qp CLI11::CLI11 limbmpc_warnings)
 set_target_properties(limbmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -17,6 +17,12 @@ target_link_libraries(limbmpc_testsupport PUBLIC limbmpc_mpc PRIVATE limbmpc_war
 
 limbmpc_test(test_qp
   SOURCES qp/test_known_problems.cpp qp/test_random_problems.cpp qp/test_solver_behaviour.cpp
+          qp/test_backends.cpp
+  DEPS limbmpc_qp limbmpc_testsupport)
+
+# Its own binary: it interposes malloc to count allocations.
+limbmpc_test(test_no_allocation
+  SOURCES alloc/test_no_allocation.cpp support/allocation_counter.cpp
   DEPS limbmpc_qp limbmpc_testsupport)
 
 limbmpc_test(test_limb
@@ -28,6 +34,6 @@ limbmpc_test(test_config
   DEPS limbmpc_experiment)
 
 limbmpc_test(test_cli
-  SOURCES cli/test_cli_model.cpp
+  SOURCES cli/test_cli_model.cpp cli/test_cli_qp.cpp
   DEPS limbmpc_experiment)
 add_dependencies(test_cli limbmpc)

@@ -13,7 +13,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Givens rotation (c, s) with [c s; -s c] [a; b] = [h; 0].
 inline void givens(double a, double b, double& c, double& s, double& h) {
-  h = std::hypot(a, b);
+  h = std::sqrt(a * a + b * b);  // inputs are scaled to about 1: no overflow, and hypot is slow
   if (h == 0.0) {
     c = 1.0;
     s = 0.0;
@@ -43,33 +43,45 @@ void ActiveSetSolver::prepare(const Problem& p) {
 
   // Jacobi scaling; a zero diagonal (semidefinite H) keeps its variable's scale.
   scale_.resize(n_);
+  g_.resize(n_);
+  h_.resize(n_, n_);
   for (int j = 0; j < n_; ++j) scale_[j] = p.H(j, j) > 0.0 ? 1.0 / std::sqrt(p.H(j, j)) : 1.0;
-  h_ = scale_.asDiagonal() * p.H * scale_.asDiagonal();
-  g_ = scale_.cwiseProduct(p.g);
+  for (int j = 0; j < n_; ++j) {
+    g_[j] = scale_[j] * p.g[j];
+    for (int i = 0; i < n_; ++i) h_(i, j) = scale_[i] * p.H(i, j) * scale_[j];
+  }
 
   a_.resize(m_, n_);
   row_norm_.resize(m_);
   lower_.resize(constraints);
   upper_.resize(constraints);
+  tol_lower_.resize(constraints);
+  tol_upper_.resize(constraints);
   trivially_infeasible_ = false;
+  const double tol = options_.feasibility_tolerance;
   for (int i = 0; i < m_; ++i) {
-    a_.row(i) = p.A.row(i).cwiseProduct(scale_.transpose());
-    const double norm = a_.row(i).norm();
+    double norm2 = 0.0;
+    for (int j = 0; j < n_; ++j) {
+      const double v = p.A(i, j) * scale_[j];
+      a_(i, j) = v;
+      norm2 += v * v;
+    }
+    const double norm = std::sqrt(norm2);
     row_norm_[i] = norm;
     const double lo = p.l[i], hi = p.u[i];
-    if (norm == 0.0 || norm < 1e-300) {
+    if (!(norm > 1e-300)) {
       // An all-zero row constrains nothing, unless 0 lies outside [l, u].
       kind_[i] = Kind::none;
-      const double tol = options_.feasibility_tolerance;
       if (lo > tol * std::max(1.0, std::abs(lo)) || hi < -tol * std::max(1.0, std::abs(hi)))
         trivially_infeasible_ = true;
       lower_[i] = -kInf;
       upper_[i] = kInf;
       continue;
     }
-    a_.row(i) /= norm;
-    lower_[i] = lo / norm;
-    upper_[i] = hi / norm;
+    const double inv = 1.0 / norm;
+    for (int j = 0; j < n_; ++j) a_(i, j) *= inv;
+    lower_[i] = lo * inv;
+    upper_[i] = hi * inv;
     if (lo == hi) kind_[i] = Kind::equality;
     else if (std::isinf(lo) && std::isinf(hi)) kind_[i] = Kind::none;
     else kind_[i] = Kind::inequality;
@@ -83,6 +95,11 @@ void ActiveSetSolver::prepare(const Problem& p) {
     else if (std::isinf(lo) && std::isinf(hi)) kind_[c] = Kind::none;
     else kind_[c] = Kind::inequality;
   }
+  for (int c = 0; c < constraints; ++c) {
+    tol_lower_[c] = tol * std::max(1.0, std::abs(lower_[c]));
+    tol_upper_[c] = tol * std::max(1.0, std::abs(upper_[c]));
+  }
+  if (static_cast<int>(is_active_.size()) != constraints) is_active_.resize(constraints);
 
   x_.resize(n_);
   ax_.resize(m_);
@@ -96,18 +113,35 @@ void ActiveSetSolver::prepare(const Problem& p) {
 }
 
 bool ActiveSetSolver::factorise(const Eigen::MatrixXd& h) {
-  chol_ = h;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(chol_);
-  if (llt.info() != Eigen::Success) return false;
+  // Cholesky H = L L' by hand: for the MPC's 4 x 4 this beats the blocked
+  // library routine several times over.
+  chol_.resize(n_, n_);
   double smallest = kInf, largest = 0.0;
   for (int j = 0; j < n_; ++j) {
-    smallest = std::min(smallest, chol_(j, j));
-    largest = std::max(largest, chol_(j, j));
+    double d = h(j, j);
+    for (int k = 0; k < j; ++k) d -= chol_(j, k) * chol_(j, k);
+    if (!(d > 0.0)) return false;
+    const double pivot = std::sqrt(d);
+    chol_(j, j) = pivot;
+    smallest = std::min(smallest, pivot);
+    largest = std::max(largest, pivot);
+    for (int i = j + 1; i < n_; ++i) {
+      double v = h(i, j);
+      for (int k = 0; k < j; ++k) v -= chol_(i, k) * chol_(j, k);
+      chol_(i, j) = v / pivot;
+    }
   }
   if (!(smallest > 1e-7 * largest)) return false;  // pivot^2 below 1e-14 of the largest
-  // J0 = L^-T: solve L' J0 = I (upper triangular).
-  j0_.setIdentity(n_, n_);
-  chol_.triangularView<Eigen::Lower>().transpose().solveInPlace(j0_);
+  // J0 = L^-T, upper triangular: L' J0 = I column by column.
+  j0_.setZero(n_, n_);
+  for (int c = 0; c < n_; ++c) {
+    j0_(c, c) = 1.0 / chol_(c, c);
+    for (int i = c - 1; i >= 0; --i) {
+      double v = 0.0;
+      for (int k = i + 1; k <= c; ++k) v += chol_(k, i) * j0_(k, c);
+      j0_(i, c) = -v / chol_(i, i);
+    }
+  }
   return true;
 }
 
@@ -123,14 +157,29 @@ double ActiveSetSolver::slack(int k) const {
 }
 
 double ActiveSetSolver::tolerance(int k) const {
-  return options_.feasibility_tolerance * std::max(1.0, std::abs(bound(k)));
+  return upper_of(k) ? tol_upper_[constraint_of(k)] : tol_lower_[constraint_of(k)];
+}
+
+void ActiveSetSolver::update_row_values() {
+  for (int i = 0; i < m_; ++i) {
+    double v = 0.0;
+    for (int j = 0; j < n_; ++j) v += a_(i, j) * x_[j];
+    ax_[i] = v;
+  }
 }
 
 void ActiveSetSolver::dual_direction(int k) {
   const int c = constraint_of(k);
   const double sign = upper_of(k) ? -1.0 : 1.0;
-  if (c < m_) d_.noalias() = sign * (j_.transpose() * a_.row(c).transpose());
-  else d_ = sign * j_.row(c - m_).transpose();
+  if (c < m_) {
+    for (int i = 0; i < n_; ++i) {
+      double v = 0.0;
+      for (int r = 0; r < n_; ++r) v += j_(r, i) * a_(c, r);
+      d_[i] = sign * v;
+    }
+  } else {
+    for (int i = 0; i < n_; ++i) d_[i] = sign * j_(c - m_, i);
+  }
 }
 
 void ActiveSetSolver::add_constraint(int k) {
@@ -145,6 +194,7 @@ void ActiveSetSolver::add_constraint(int k) {
   }
   for (int i = 0; i <= q_; ++i) r_(i, q_) = d_[i];
   active_.push_back(k);
+  is_active_[constraint_of(k)] = 1;
   ++q_;
 }
 
@@ -165,6 +215,7 @@ void ActiveSetSolver::drop_constraint(int position) {
     }
     rotate_columns(j_, col, c, s);
   }
+  is_active_[constraint_of(active_[position])] = 0;
   active_.erase(active_.begin() + position);
   for (int i = position; i < q_ - 1; ++i) u_[i] = u_[i + 1];
   --q_;
@@ -173,34 +224,41 @@ void ActiveSetSolver::drop_constraint(int position) {
 void ActiveSetSolver::solve_from_factorisation(const Eigen::VectorXd& g) {
   // With x = J y: the active rows fix y1 = R^-T b_A, the free part minimises,
   // y2 = -J2'g, and the multipliers follow from J1'(Hx + g) = R u.
-  w_.noalias() = j_.transpose() * g;
+  for (int i = 0; i < n_; ++i) {
+    double v = 0.0;
+    for (int r = 0; r < n_; ++r) v += j_(r, i) * g[r];
+    w_[i] = v;
+  }
   for (int i = 0; i < q_; ++i) {
     double v = bound(active_[i]);
     for (int k = 0; k < i; ++k) v -= r_(k, i) * work_[k];
     work_[i] = v / r_(i, i);
   }
   for (int i = q_; i < n_; ++i) work_[i] = -w_[i];
-  x_.noalias() = j_ * work_;
+  for (int r = 0; r < n_; ++r) {
+    double v = 0.0;
+    for (int i = 0; i < n_; ++i) v += j_(r, i) * work_[i];
+    x_[r] = v;
+  }
   for (int i = q_ - 1; i >= 0; --i) {
     double v = work_[i] + w_[i];
     for (int k = i + 1; k < q_; ++k) v -= r_(i, k) * u_[k];
     u_[i] = v / r_(i, i);
   }
-  if (m_ > 0) ax_.noalias() = a_ * x_;
+  update_row_values();
 }
 
 Status ActiveSetSolver::solve_strict(const Eigen::VectorXd& g, const ActiveSet* warm) {
   j_ = j0_;
   r_.setZero(n_, n_);
   active_.clear();
+  std::fill(is_active_.begin(), is_active_.end(), 0);
   q_ = 0;
 
   // Start from the equalities and the warm guess, factorised directly;
   // dependent members are left for the main loop to judge.
   auto try_add = [&](int k) {
-    if (q_ >= n_) return;
-    for (int a : active_)
-      if (constraint_of(a) == constraint_of(k)) return;
+    if (q_ >= n_ || is_active_[constraint_of(k)]) return;
     dual_direction(k);
     const double full = d_.norm(), free = d_.tail(n_ - q_).norm();
     if (free > options_.dependency_tolerance * full) add_constraint(k);
@@ -228,19 +286,19 @@ Status ActiveSetSolver::solve_strict(const Eigen::VectorXd& g, const ActiveSet* 
     if (++iterations_ > max_iterations_) return Status::max_iterations;
     // The most violated constraint, relative to its tolerance.
     int p = -1;
-    double worst = 0.0;
+    double worst = 1.0;
     for (int c = 0; c < m_ + n_; ++c) {
-      if (kind_[c] == Kind::none) continue;
-      bool active = false;
-      for (int i = 0; i < q_; ++i) active |= constraint_of(active_[i]) == c;
-      if (active) continue;
-      for (const bool upper : {false, true}) {
-        const int k = id(c, upper);
-        const double violation = -slack(k) / tolerance(k);
-        if (violation > 1.0 && violation > worst) {
-          worst = violation;
-          p = k;
-        }
+      if (kind_[c] == Kind::none || is_active_[c]) continue;
+      const double value = c < m_ ? ax_[c] : x_[c - m_];
+      const double below = (lower_[c] - value) / tol_lower_[c];
+      const double above = (value - upper_[c]) / tol_upper_[c];
+      if (below > worst) {
+        worst = below;
+        p = id(c, false);
+      }
+      if (above > worst) {
+        worst = above;
+        p = id(c, true);
       }
     }
     if (p < 0) break;
@@ -271,7 +329,11 @@ Status ActiveSetSolver::solve_strict(const Eigen::VectorXd& g, const ActiveSet* 
       double t_primal = kInf;
       double curvature = 0.0;
       if (!dependent) {
-        z_.noalias() = j_.rightCols(n_ - q_) * d_.tail(n_ - q_);
+        for (int r = 0; r < n_; ++r) {
+          double v = 0.0;
+          for (int i = q_; i < n_; ++i) v += j_(r, i) * d_[i];
+          z_[r] = v;
+        }
         curvature = free_norm * free_norm;  // z'n_p
         t_primal = -s_p / curvature;
       }
@@ -285,8 +347,8 @@ Status ActiveSetSolver::solve_strict(const Eigen::VectorXd& g, const ActiveSet* 
         if (++iterations_ > max_iterations_) return Status::max_iterations;
         continue;
       }
-      x_ += t * z_;
-      if (m_ > 0) ax_.noalias() = a_ * x_;
+      for (int r = 0; r < n_; ++r) x_[r] += t * z_[r];
+      update_row_values();
       s_p += t * curvature;
       if (t_primal <= t_dual) {
         add_constraint(p);
@@ -350,8 +412,15 @@ void ActiveSetSolver::write_result(const Problem& p, Status status, Result& out)
   out.iterations = iterations_;
   out.relaxed.clear();
   out.message.clear();
-  out.x = scale_.cwiseProduct(x_);
-  out.objective = p.objective(out.x);
+  out.x.resize(n_);
+  for (int j = 0; j < n_; ++j) out.x[j] = scale_[j] * x_[j];
+  double objective = 0.0;  // by hand: Problem::objective makes a temporary
+  for (int j = 0; j < n_; ++j) {
+    double hx = 0.0;
+    for (int i = 0; i < n_; ++i) hx += p.H(j, i) * out.x[i];
+    objective += out.x[j] * (0.5 * hx + p.g[j]);
+  }
+  out.objective = objective;
   out.y.setZero(m_);
   out.y_bounds.setZero(n_);
   out.active.clear();

@@ -35,6 +35,7 @@
 
 #include "qp/problem.hpp"
 #include "qp/result.hpp"
+#include "qp/solver.hpp"
 
 namespace limbmpc::qp {
 
@@ -47,13 +48,14 @@ struct ActiveSetOptions {
   double proximal_tolerance = 1e-14;     // relative change of x that ends the outer loop
 };
 
-class ActiveSetSolver {
+class ActiveSetSolver final : public QpSolver {
  public:
   explicit ActiveSetSolver(ActiveSetOptions options = {}) : options_(options) {}
 
   // Solves into `out`, reusing its storage: repeated solves of problems of
   // the same size do not allocate.
-  void solve(const Problem& problem, Result& out, const ActiveSet* warm = nullptr);
+  void solve(const Problem& problem, Result& out, const ActiveSet* warm = nullptr) override;
+  const char* name() const override { return "active_set"; }
   Result solve(const Problem& problem, const ActiveSet* warm = nullptr) {
     Result r;
     solve(problem, r, warm);
@@ -79,6 +81,7 @@ class ActiveSetSolver {
   double slack(int k) const;
   double bound(int k) const;
   double tolerance(int k) const;
+  void update_row_values();  // ax_ = a_ x_
   bool is_equality(int constraint) const { return kind_[constraint] == Kind::equality; }
   void dual_direction(int k);  // d = J'n_k
   void add_constraint(int k);  // uses d_
@@ -96,6 +99,7 @@ class ActiveSetSolver {
   Eigen::MatrixXd a_;      // unit rows of A D
   Eigen::VectorXd lower_;  // per constraint (rows then bounds), scaled
   Eigen::VectorXd upper_;
+  Eigen::VectorXd tol_lower_, tol_upper_;  // feasibility tolerance per side
   Eigen::VectorXd scale_;     // D
   Eigen::VectorXd row_norm_;  // ||row of A D||
   std::vector<Kind> kind_;
@@ -104,6 +108,7 @@ class ActiveSetSolver {
   Eigen::MatrixXd chol_, j0_, j_, r_;
   Eigen::VectorXd x_, ax_, d_, z_, rvec_, u_, w_, work_, g_prox_, x_prev_;
   std::vector<int> active_;  // half-constraint ids, in factorisation order
+  std::vector<char> is_active_;  // per constraint
   int q_ = 0;
   int iterations_ = 0;
   int max_iterations_ = 0;

@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "limb/equilibrium.hpp"
@@ -38,55 +40,78 @@ Eigen::MatrixXd random_spd(std::mt19937& rng, int n, double condition) {
 
 }  // namespace
 
-qp::Problem mpc_shaped_qp(std::mt19937& rng) {
-  limb::LimbParams world = limb::paper_leg();
-  world.gravity_form = limb::GravityForm::energy_gradient;
-  const double stiffness = std::array<double, 3>{500.0, 1000.0, 2000.0}[rng() % 3];
-  limb::LimbParams model_params = limb::paper_leg();
-  const double mass_scale = uniform(rng, 0.85, 1.15), length_scale = uniform(rng, 0.85, 1.15);
-  for (auto& link : model_params.links) {
+namespace {
+
+limb::LimbParams leg(double stiffness, double mass_scale, double length_scale,
+                     limb::GravityForm form) {
+  limb::LimbParams p = limb::paper_leg();
+  p.gravity_form = form;
+  for (auto& link : p.links) {
     link.mass *= mass_scale;
     link.length *= length_scale;
   }
-  for (auto& c : world.contacts) c.stiffness = limb::Mat2::Identity() * stiffness;
-  for (auto& c : model_params.contacts) {
+  for (auto& c : p.contacts) {
     c.stiffness = limb::Mat2::Identity() * stiffness;
-    c.distance = std::min(c.distance, model_params.links[c.link].length);
+    c.distance = std::min(c.distance, p.links[c.link].length);
   }
-  const limb::LimbModel truth(world), model(model_params);
+  return p;
+}
 
-  mpc::QpInputs in;
-  in.q.resize(2);
-  in.q[0] = uniform(rng, 0.0, 1.6);
-  in.q[1] = in.q[0] + uniform(rng, -1.7, -0.02);
+}  // namespace
+
+MpcState random_mpc_state(std::mt19937& rng, bool paper_weights) {
+  MpcState s;
+  s.stiffness = std::array<double, 3>{500.0, 1000.0, 2000.0}[rng() % 3];
+  s.mass_scale = uniform(rng, 0.85, 1.15);
+  s.length_scale = uniform(rng, 0.85, 1.15);
+  const limb::LimbModel truth(leg(s.stiffness, 1.0, 1.0, limb::GravityForm::energy_gradient));
+  s.q.resize(2);
+  s.q[0] = uniform(rng, 0.0, 1.6);
+  s.q[1] = s.q[0] + uniform(rng, -1.7, -0.02);
   // Paddles push along the inward normal: solve J'(-N lambda) = g for the
   // normal magnitudes, then perturb within (mostly) the friction cone.
-  const limb::ContactJacobian jac = truth.contact_jacobian(in.q);
-  const limb::ContactVector normals = truth.contact_normals(in.q);
+  const limb::ContactJacobian jac = truth.contact_jacobian(s.q);
+  const limb::ContactVector normals = truth.contact_normals(s.q);
+  const limb::ContactVector tangents = truth.contact_tangents(s.q);
   Eigen::Matrix2d push;
   for (int i = 0; i < 2; ++i) push.col(i) = -jac.middleRows(2 * i, 2).transpose() * normals.segment<2>(2 * i);
-  const Eigen::Vector2d lambda = push.partialPivLu().solve(Eigen::Vector2d(truth.gravity(in.q)));
-  const limb::ContactVector tangents = truth.contact_tangents(in.q);
-  in.force.resize(4);
+  const Eigen::Vector2d lambda = push.partialPivLu().solve(Eigen::Vector2d(truth.gravity(s.q)));
+  s.force.resize(4);
   for (int i = 0; i < 2; ++i) {
     const double normal = lambda[i] + uniform(rng, -5, 5);
     const double shear = uniform(rng, -0.2, 0.2) * std::abs(normal);
-    in.force.segment<2>(2 * i) = -normal * normals.segment<2>(2 * i) + shear * tangents.segment<2>(2 * i);
+    s.force.segment<2>(2 * i) = -normal * normals.segment<2>(2 * i) + shear * tangents.segment<2>(2 * i);
   }
-  in.dq_des.resize(2);
-  in.dq_des << uniform(rng, -0.05, 0.05), uniform(rng, -0.05, 0.05);
+  s.dq_des.resize(2);
+  s.dq_des << uniform(rng, -0.05, 0.05), uniform(rng, -0.05, 0.05);
+  if (!paper_weights) {
+    s.weights.alpha = log_uniform(rng, 1.0, 5e9);
+    s.weights.beta = log_uniform(rng, 1.0, 1000.0);
+    s.weights.gamma = log_uniform(rng, 0.1, 10.0);
+  }
+  return s;
+}
 
-  mpc::CostWeights w;
-  w.alpha = log_uniform(rng, 1.0, 5e9);
-  w.beta = log_uniform(rng, 1.0, 1000.0);
-  w.gamma = log_uniform(rng, 0.1, 10.0);
+void drift(std::mt19937& rng, MpcState& s) {
+  for (int k = 0; k < 2; ++k) {
+    s.q[k] += uniform(rng, -0.004, 0.004);
+    s.dq_des[k] = std::clamp(s.dq_des[k] + uniform(rng, -0.004, 0.004), -0.05, 0.05);
+  }
+  for (int k = 0; k < s.force.size(); ++k) s.force[k] += uniform(rng, -1.0, 1.0);
+}
+
+qp::Problem build_mpc_qp(const MpcState& s) {
+  const limb::LimbModel model(leg(s.stiffness, s.mass_scale, s.length_scale, limb::GravityForm::paper_eq20));
   limb::LinearisationOptions options;
   options.max_condition_number = 1e12;
-  const limb::Linearisation lin = limb::linearise(model, in.q, options);
+  const limb::Linearisation lin = limb::linearise(model, s.q, options);
+  const mpc::QpInputs in{s.q, s.force, s.dq_des};
   qp::Problem p;
-  mpc::assemble_fig2_qp(model, lin, in, w, mpc::QpLimits{}, p);
+  mpc::assemble_fig2_qp(model, lin, in, s.weights, mpc::QpLimits{}, p);
   return p;
 }
+
+qp::Problem mpc_shaped_qp(std::mt19937& rng) { return build_mpc_qp(random_mpc_state(rng, false)); }
 
 qp::Problem random_dense_qp(std::mt19937& rng, int n, int m, double condition, bool equalities) {
   qp::Problem p;

@@ -13,6 +13,20 @@ namespace limbmpc::testing {
 // true leg, desired step, and weights alpha in [1, 5e9] (log-uniform).
 qp::Problem mpc_shaped_qp(std::mt19937& rng);
 
+// A leg state from which a Fig. 2 QP is built; drift() moves it as one MPC
+// step would (a few mrad, about a newton), so consecutive QPs form the
+// sequence a warm-started controller sees.
+struct MpcState {
+  double stiffness = 1000.0, mass_scale = 1.0, length_scale = 1.0;
+  limb::JointVector q;
+  limb::ContactVector force;
+  limb::JointVector dq_des;
+  mpc::CostWeights weights;
+};
+MpcState random_mpc_state(std::mt19937& rng, bool paper_weights);
+void drift(std::mt19937& rng, MpcState& state);
+qp::Problem build_mpc_qp(const MpcState& state);
+
 // Strictly convex, feasible by construction: a random point satisfies every
 // row and bound; condition of H up to `condition`; some bounds infinite,
 // some rows equalities when `equalities` is set.

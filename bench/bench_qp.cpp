@@ -1,0 +1,128 @@
+// QP benchmark: the same MPC-shaped QPs solved by the active-set solver
+// (cold, and warm from the previous MPC step's active set) and by NLopt's
+// SLSQP, with per-solve median and p99 times and the worst error against the
+// exact long-double reference.
+//
+//   build/bench/bench_qp [--sequences N] [--steps L] [--repeats R] [--seed S]
+//
+// Problems: N sequences of L consecutive Fig. 2 QPs with the paper's weights
+// (alpha 5e9, beta 500, gamma 1), each step drifting the leg state as one MPC
+// step would. Each solve is repeated R times and timed as a batch.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "qp/active_set_solver.hpp"
+#include "qp/nlopt_solver.hpp"
+#include "support/qp_generators.hpp"
+#include "support/reference_qp.hpp"
+
+namespace {
+
+using namespace limbmpc;
+using Clock = std::chrono::steady_clock;
+
+struct Series {
+  std::vector<double> seconds;
+  double worst_error = 0.0;
+  int optimal = 0, agreed_infeasible = 0, disagreed = 0;
+
+  double quantile(double q) const {
+    std::vector<double> s = seconds;
+    std::sort(s.begin(), s.end());
+    if (s.empty()) return 0.0;
+    return s[std::min(s.size() - 1, static_cast<std::size_t>(q * (s.size() - 1) + 0.5))];
+  }
+};
+
+void record(Series& series, const qp::Result& r, const testing::ReferenceSolution& ref) {
+  if (!ref.feasible) {
+    (r.status == qp::Status::optimal ? series.disagreed : series.agreed_infeasible)++;
+    return;
+  }
+  if (r.status != qp::Status::optimal) {
+    ++series.disagreed;
+    return;
+  }
+  ++series.optimal;
+  series.worst_error = std::max(series.worst_error, testing::relative_x_error(r.x, ref.x));
+}
+
+template <class Solve>
+double time_per_solve(int repeats, Solve&& solve) {
+  const auto start = Clock::now();
+  for (int k = 0; k < repeats; ++k) solve();
+  return std::chrono::duration<double>(Clock::now() - start).count() / repeats;
+}
+
+void print(const char* name, const Series& s) {
+  std::printf("%-22s %10.3f %10.3f %8d %10d %10d %12.2e\n", name, s.quantile(0.5) * 1e6,
+              s.quantile(0.99) * 1e6, s.optimal, s.agreed_infeasible, s.disagreed, s.worst_error);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int sequences = 200, steps = 20, repeats = 200, seed = 1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    const int value = std::atoi(argv[i + 1]);
+    if (flag == "--sequences") sequences = value;
+    else if (flag == "--steps") steps = value;
+    else if (flag == "--repeats") repeats = value;
+    else if (flag == "--seed") seed = value;
+    else {
+      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  std::mt19937 rng(seed);
+  std::vector<std::vector<qp::Problem>> problems;
+  for (int s = 0; s < sequences; ++s) {
+    testing::MpcState state = testing::random_mpc_state(rng, true);
+    std::vector<qp::Problem> sequence;
+    for (int k = 0; k < steps; ++k) {
+      sequence.push_back(testing::build_mpc_qp(state));
+      testing::drift(rng, state);
+    }
+    problems.push_back(std::move(sequence));
+  }
+
+  qp::ActiveSetSolver solver;
+  qp::NloptSolver nlopt;
+  qp::Result result;
+  Series cold, warm, slsqp;
+  for (const auto& sequence : problems) {
+    qp::ActiveSet previous;
+    bool have_previous = false;
+    for (const qp::Problem& p : sequence) {
+      const testing::ReferenceSolution ref = testing::brute_force_qp(p);
+      cold.seconds.push_back(time_per_solve(repeats, [&] { solver.solve(p, result, nullptr); }));
+      record(cold, result, ref);
+      const qp::ActiveSet guess = previous;
+      warm.seconds.push_back(time_per_solve(repeats, [&] { solver.solve(p, result, have_previous ? &guess : nullptr); }));
+      record(warm, result, ref);
+      if (result.status == qp::Status::optimal) {
+        previous = result.active;
+        have_previous = true;
+      }
+      const int nlopt_repeats = std::max(1, repeats / 20);
+      slsqp.seconds.push_back(time_per_solve(nlopt_repeats, [&] { nlopt.solve(p, result, nullptr); }));
+      record(slsqp, result, ref);
+    }
+  }
+  std::printf("%d MPC-shaped QPs (%d sequences x %d steps, n = 4, paper weights), %d repeats per solve\n",
+              sequences * steps, sequences, steps, repeats);
+  std::printf("%-22s %10s %10s %8s %10s %10s %12s\n", "solver", "median_us", "p99_us", "optimal",
+              "infeasible", "disagreed", "worst_err_x");
+  print("active_set cold", cold);
+  print("active_set warm", warm);
+  print("nlopt slsqp (scaled)", slsqp);
+  std::printf("speed-up of active_set over SLSQP (median): cold %.1fx, warm %.1fx\n",
+              slsqp.quantile(0.5) / cold.quantile(0.5), slsqp.quantile(0.5) / warm.quantile(0.5));
+  std::printf("(disagreed: status differs from the exact reference; worst_err_x: relative to max(1e-3, |x_ref|))\n");
+  return 0;
+}

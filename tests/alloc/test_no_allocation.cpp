@@ -1,0 +1,58 @@
+// Hot paths do not touch the heap once their workspaces are sized.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "limb/linearisation.hpp"
+#include "qp/active_set_solver.hpp"
+#include "support/allocation_counter.hpp"
+#include "support/qp_generators.hpp"
+
+namespace limbmpc {
+namespace {
+
+TEST(NoAllocation, CounterSeesAllocations) {
+  testing::CountAllocations counter;
+  std::vector<double>* v = new std::vector<double>(100);
+  delete v;
+  EXPECT_GE(counter.count(), 2);  // the test would mean nothing if it could not see these
+}
+
+TEST(NoAllocation, RepeatedActiveSetSolvesOfTheMpcQp) {
+  std::mt19937 rng(3);
+  std::vector<qp::Problem> problems;
+  for (int i = 0; i < 200; ++i) problems.push_back(testing::mpc_shaped_qp(rng));
+  qp::ActiveSetSolver solver;
+  qp::Result result;
+  std::vector<qp::ActiveSet> warm(problems.size());
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    solver.solve(problems[i], result, nullptr);  // sizes the workspace
+    warm[i] = result.active;
+    warm[i].reserve(8);
+  }
+  result.active.reserve(16);
+  testing::CountAllocations counter;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    solver.solve(problems[i], result, nullptr);
+    solver.solve(problems[i], result, &warm[i]);
+  }
+  EXPECT_EQ(counter.count(), 0);
+}
+
+TEST(NoAllocation, LinearisingTheLimb) {
+  const limb::LimbModel model(limb::paper_leg());
+  limb::JointVector q(2);
+  q << 0.3, -0.2;
+  testing::CountAllocations counter;
+  double sum = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    q[0] += 1e-3;
+    sum += limb::linearise(model, q).dq_dxeq(0, 0);
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
+}  // namespace
+}  // namespace limbmpc

@@ -1,0 +1,99 @@
+// `limbmpc qp` end to end.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "support/run_command.hpp"
+
+namespace limbmpc {
+namespace {
+
+using testing::run_limbmpc;
+using testing::TempDir;
+using testing::write_text;
+
+std::string hs35() { return std::string(LIMBMPC_SOURCE_DIR) + "/configs/qp/hs35.yaml"; }
+
+TEST(CliQp, SolvesAYamlFileWithBothSolvers) {
+  for (const char* solver : {"active_set", "nlopt"}) {
+    const auto r = run_limbmpc("qp '" + hs35() + "' --solver " + solver);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const YAML::Node j = YAML::Load(r.out);
+    EXPECT_EQ(j["status"].as<std::string>(), "optimal");
+    EXPECT_EQ(j["solver"].as<std::string>(), solver);
+    EXPECT_NEAR(j["x"][0].as<double>(), 4.0 / 3.0, 1e-6);
+    EXPECT_NEAR(j["x"][2].as<double>(), 4.0 / 9.0, 1e-6);
+    EXPECT_EQ(j["active"][0]["row"].as<int>(), 0);
+    EXPECT_EQ(j["active"][0]["side"].as<std::string>(), "upper");
+    EXPECT_LE(j["kkt"]["stationarity"].as<double>(), 1e-6);
+    EXPECT_GE(j["solve_seconds"].as<double>(), 0.0);
+  }
+}
+
+TEST(CliQp, ReadsJsonWithNullForUnbounded) {
+  TempDir dir;
+  write_text(dir / "p.json",
+             R"({"H": [[2, 0], [0, 2]], "g": [-2, -5], "A": [[1, 2]], "l": [null], "u": [3], "lb": [0, null]})");
+  const auto r = run_limbmpc("qp '" + (dir / "p.json").string() + "' --warm-start r0:upper");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const YAML::Node j = YAML::Load(r.out);
+  // min (x1-1)^2 + (x2-2.5)^2 s.t. x1 + 2 x2 <= 3: x = (1, 2.5) - 0.6 (1, 2) = (0.4, 1.3).
+  EXPECT_NEAR(j["x"][0].as<double>(), 0.4, 1e-12);
+  EXPECT_NEAR(j["x"][1].as<double>(), 1.3, 1e-12);
+  EXPECT_EQ(j["iterations"].as<int>(), 1);  // the warm start was right
+}
+
+TEST(CliQp, InfeasibleProblemExitsOneAndSoftModeRelaxes) {
+  TempDir dir;
+  write_text(dir / "inf.yaml", "H: [[1]]\ng: [0]\nA: [[1], [1]]\nl: [1, -.inf]\nu: [.inf, -1]\n");
+  const auto hard = run_limbmpc("qp '" + (dir / "inf.yaml").string() + "'");
+  EXPECT_EQ(hard.exit_code, 1);
+  EXPECT_EQ(YAML::Load(hard.out)["status"].as<std::string>(), "infeasible");
+  const auto soft = run_limbmpc("qp '" + (dir / "inf.yaml").string() + "' --soft rows");
+  ASSERT_EQ(soft.exit_code, 0) << soft.err;
+  const YAML::Node j = YAML::Load(soft.out);
+  EXPECT_EQ(j["status"].as<std::string>(), "optimal");
+  double total = 0.0;
+  for (const auto& r : j["relaxed"]) total += r["amount"].as<double>();
+  EXPECT_NEAR(total, 2.0, 1e-6);  // x >= 1 and x <= -1: two units of violation in all
+}
+
+struct BadFile {
+  const char* name;
+  const char* text;
+  const char* expected;
+};
+
+TEST(CliQp, MalformedFilesNameTheKeyAndExitTwo) {
+  const BadFile cases[] = {
+      {"ragged", "H: [[1, 0], [0]]\ng: [1, 1]\n", "H[1]: has 1 entries, expected 2"},
+      {"wrong_g", "H: [[1, 0], [0, 1]]\ng: [1, 1, 1]\n", "H[0]: has 2 entries, expected 3"},
+      {"l_above_u", "H: [[1]]\ng: [0]\nA: [[1]]\nl: [2]\nu: [1]\n", "l[0]: exceeds u[0]"},
+      {"nan", "H: [[1]]\ng: [.nan]\n", "g[0]: must not be NaN"},
+      {"unknown", "H: [[1]]\ng: [0]\nc: 3\n", "c: unknown key"},
+      {"missing_g", "H: [[1]]\n", "g: is required"},
+      {"short_l", "H: [[1]]\ng: [0]\nA: [[1], [2]]\nl: [0]\n", "l: has 1 entries, expected 2"},
+      {"word", "H: [[1]]\ng: [one]\n", "g[0]: expected a number"},
+      {"asymmetric", "H: [[1, 2], [0, 1]]\ng: [0, 0]\n", "H: must be symmetric"},
+      {"lb_above_ub", "H: [[1]]\ng: [0]\nlb: [1]\nub: [0]\n", "lb[0]: exceeds ub[0]"},
+      {"inf_in_H", "H: [[.inf]]\ng: [0]\n", "H[0][0]: must be finite"},
+  };
+  TempDir dir;
+  for (const BadFile& c : cases) {
+    const std::string path = (dir / (std::string(c.name) + ".yaml")).string();
+    write_text(path, c.text);
+    const auto r = run_limbmpc("qp '" + path + "'");
+    EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.name;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.name << "\n  expected: " << c.expected << "\n  got: " << r.err;
+    EXPECT_NE(r.err.find(path + ":"), std::string::npos) << c.name << ": " << r.err;
+  }
+}
+
+TEST(CliQp, BadWarmStartExitsTwo) {
+  EXPECT_EQ(run_limbmpc("qp '" + hs35() + "' --warm-start r7:upper").exit_code, 2);
+  EXPECT_EQ(run_limbmpc("qp '" + hs35() + "' --warm-start x0:upper").exit_code, 2);
+  EXPECT_EQ(run_limbmpc("qp '" + hs35() + "' --solver osqp").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace limbmpc
