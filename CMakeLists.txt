@@ -16,6 +16,7 @@ option(LIMBMPC_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
 # Debian ships NLopt's C and C++ configs under one package name; take the C++ one.
 if(NOT NLopt_DIR AND EXISTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx/NLoptConfig.cmake)
   set(NLopt_DIR /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)

@@ -26,6 +26,11 @@ limbmpc_library(limbmpc_mpc
   SOURCES mpc/fig2_qp.cpp
   DEPS limbmpc_limb limbmpc_qp)
 
+limbmpc_library(limbmpc_sim
+  SOURCES sim/scene.cpp sim/impedance.cpp sim/sensing.cpp sim/world.cpp
+  DEPS limbmpc_limb mujoco::mujoco)
+target_compile_definitions(limbmpc_sim PRIVATE LIMBMPC_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+
 limbmpc_library(limbmpc_experiment
   SOURCES experiment/config.cpp
   DEPS limbmpc_limb limbmpc_common)

@@ -29,6 +29,10 @@ limbmpc_test(test_limb
   SOURCES limb/test_kinematics.cpp limb/test_gravity.cpp limb/test_linearisation.cpp
   DEPS limbmpc_limb)
 
+limbmpc_test(test_sim
+  SOURCES sim/test_world.cpp
+  DEPS limbmpc_sim)
+
 limbmpc_test(test_config
   SOURCES experiment/test_config.cpp
   DEPS limbmpc_experiment)

@@ -67,6 +67,20 @@ ContactVector minimum_norm_holding_force(const LimbModel& model, const JointVect
       JointVector(model.gravity(q) + model.passive(q)));
 }
 
+ContactVector normal_holding_force(const LimbModel& model, const JointVector& q) {
+  const ContactJacobian jac = model.contact_jacobian(q);
+  const ContactVector normals = model.contact_normals(q);
+  const int n = model.contacts();
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxContacts> push(model.joints(), n);
+  for (int i = 0; i < n; ++i)
+    push.col(i) = -jac.middleRows<2>(kContactDim * i).transpose() * normals.segment<2>(kContactDim * i);
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContacts, 1> lambda =
+      push.completeOrthogonalDecomposition().solve(JointVector(model.gravity(q) + model.passive(q)));
+  ContactVector f(model.contact_rows());
+  for (int i = 0; i < n; ++i) f.segment<2>(kContactDim * i) = -lambda[i] * normals.segment<2>(kContactDim * i);
+  return f;
+}
+
 ContactVector equilibrium_positions(const LimbModel& model, const JointVector& q,
                                     const ContactVector& f) {
   return model.contact_points(q) + model.stiffness().partialPivLu().solve(f);

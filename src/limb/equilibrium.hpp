@@ -37,6 +37,11 @@ JointVector equilibrium_residual(const LimbModel& model, const ContactVector& x_
 // The smallest contact force (2-norm) that balances g + h at q: f = pinv(J^T)(g + h).
 ContactVector minimum_norm_holding_force(const LimbModel& model, const JointVector& q);
 
+// Forces that push along each contact's inward normal only (no friction
+// needed): f_i = -lambda_i n_i with sum J_i'f_i = g + h, the smallest such
+// lambda in the least-squares sense. This is how the paddles are placed.
+ContactVector normal_holding_force(const LimbModel& model, const JointVector& q);
+
 // Equilibrium positions that hold the limb at q with contact forces f:
 // x_eq = x(q) + K^-1 f. Used to place the paddles.
 ContactVector equilibrium_positions(const LimbModel& model, const JointVector& q,

@@ -1,0 +1,40 @@
+#include "sim/impedance.hpp"
+
+namespace limbmpc::sim {
+
+ImpedanceController::ImpedanceController(const Scene& scene, const std::array<PaddleGains, 2>& gains)
+    : ids_(scene.ids()), gains_(gains) {
+  gravity_ = -scene.model()->opt.gravity[2];
+  for (int i = 0; i < 2; ++i) {
+    const auto& o = ids_.paddles[i].origin;
+    x_eq_[i] = limb::Vec2(o[0], o[2]);
+  }
+}
+
+void ImpedanceController::configure(mjModel* m) {
+  gravity_ = -m->opt.gravity[2];
+  for (int i = 0; i < 2; ++i) m->dof_damping[ids_.paddles[i].dof_pitch] = gains_[i].hinge_damping;
+}
+
+limb::Vec2 ImpedanceController::paddle_position(const mjData* d, int i) const {
+  const PaddleIds& p = ids_.paddles[i];
+  return {p.origin[0] + d->qpos[p.qpos_x], p.origin[2] + d->qpos[p.qpos_z]};
+}
+
+limb::Vec2 ImpedanceController::paddle_velocity(const mjData* d, int i) const {
+  const PaddleIds& p = ids_.paddles[i];
+  return {d->qvel[p.dof_x], d->qvel[p.dof_z]};
+}
+
+void ImpedanceController::apply(const mjModel*, mjData* d) const {
+  for (int i = 0; i < 2; ++i) {
+    const PaddleIds& p = ids_.paddles[i];
+    const limb::Vec2 f = gains_[i].stiffness * (x_eq_[i] - paddle_position(d, i)) -
+                         gains_[i].damping * paddle_velocity(d, i) +
+                         limb::Vec2(0.0, p.mass * gravity_);
+    d->qfrc_applied[p.dof_x] = f.x();
+    d->qfrc_applied[p.dof_z] = f.y();
+  }
+}
+
+}  // namespace limbmpc::sim

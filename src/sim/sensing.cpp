@@ -1,0 +1,78 @@
+#include "sim/sensing.hpp"
+
+#include <cmath>
+
+namespace limbmpc::sim {
+
+double link_angle(const mjData* d, int body) {
+  const mjtNum* r = d->xmat + 9 * body;  // row-major; column 0 is the body's x axis
+  return std::atan2(r[6], r[0]);
+}
+
+Sensor::Sensor(const Scene& scene) : ids_(scene.ids()) {}
+
+void Sensor::read(const mjModel* m, const mjData* d, const ImpedanceController& controller,
+                  Measurement& out) const {
+  out.q.resize(2);
+  out.q[0] = link_angle(d, ids_.thigh);
+  out.q[1] = link_angle(d, ids_.shin);
+  out.ankle = d->qpos[ids_.ankle_qpos];
+  out.leg_touches_platform = false;
+  for (int i = 0; i < 2; ++i) {
+    PaddleReading& p = out.paddles[i];
+    p.position = controller.paddle_position(d, i);
+    p.force.setZero();
+    p.contacts = 0;
+  }
+  std::array<limb::Vec2, 2> weighted{limb::Vec2::Zero(), limb::Vec2::Zero()};
+  std::array<double, 2> weight{0.0, 0.0};
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    const bool leg1 = ids_.is_leg_geom[con.geom1], leg2 = ids_.is_leg_geom[con.geom2];
+    if ((leg1 && ids_.is_platform_geom[con.geom2]) || (leg2 && ids_.is_platform_geom[con.geom1]))
+      out.leg_touches_platform = true;
+    for (int i = 0; i < 2; ++i) {
+      const int paddle = ids_.paddles[i].geom;
+      if (!((con.geom1 == paddle && leg2) || (con.geom2 == paddle && leg1))) continue;
+      mjtNum local[6];
+      mj_contactForce(m, d, c, local);
+      // The contact-frame force acts on geom2 from geom1 along the frame's
+      // rows (normal first, pointing from geom1 to geom2).
+      mjtNum world[3] = {0, 0, 0};
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a) world[a] += local[k] * con.frame[3 * k + a];
+      const double sign = con.geom2 == paddle ? -1.0 : 1.0;  // we want the force on the leg
+      PaddleReading& p = out.paddles[i];
+      p.force += sign * limb::Vec2(world[0], world[2]);
+      ++p.contacts;
+      const double w = std::max(1e-12, std::abs(local[0]));
+      weighted[i] += w * limb::Vec2(con.pos[0], con.pos[2]);
+      weight[i] += w;
+    }
+  }
+  const int links[2] = {ids_.thigh, ids_.shin};
+  for (int i = 0; i < 2; ++i) {
+    PaddleReading& p = out.paddles[i];
+    if (p.contacts > 0) p.contact_point = weighted[i] / weight[i];
+    // Position along the link from its proximal joint (the body origin).
+    const mjtNum* x = d->xpos + 3 * links[i];
+    const limb::Vec2 axis(std::cos(out.q[i]), std::sin(out.q[i]));
+    p.along_link = p.contacts > 0 ? (p.contact_point - limb::Vec2(x[0], x[2])).dot(axis) : p.along_link;
+    p.slip = std::abs(p.along_link - reference_along_[i]);
+  }
+  const mjtNum* pelvis = d->xpos + 3 * ids_.pelvis;
+  double sq = 0.0;
+  for (int k = 0; k < 3; ++k) sq += (pelvis[k] - reference_pelvis_[k]) * (pelvis[k] - reference_pelvis_[k]);
+  out.trunk_displacement = std::sqrt(sq);
+}
+
+void Sensor::set_reference(const mjModel* m, const mjData* d, const ImpedanceController& controller) {
+  reference_along_ = {0.0, 0.0};
+  const mjtNum* pelvis = d->xpos + 3 * ids_.pelvis;
+  for (int k = 0; k < 3; ++k) reference_pelvis_[k] = pelvis[k];
+  Measurement now;
+  read(m, d, controller, now);
+  for (int i = 0; i < 2; ++i) reference_along_[i] = now.paddles[i].along_link;
+}
+
+}  // namespace limbmpc::sim

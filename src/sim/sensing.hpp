@@ -1,0 +1,52 @@
+// What the paper's controller received, read from MuJoCo (Sec. IV-A): the
+// leg's angles, the paddles' positions and the forces they apply to the leg,
+// plus what the trial's metrics need (contact points, slip, platform contact,
+// trunk motion). Call after mj_step1 (or mj_forward), when positions and
+// contacts describe the same instant.
+#pragma once
+
+#include <array>
+
+#include "limb/limb_types.hpp"
+#include "sim/impedance.hpp"
+#include "sim/scene.hpp"
+
+namespace limbmpc::sim {
+
+struct PaddleReading {
+  limb::Vec2 position;        // paddle centre, world x-z
+  limb::Vec2 force;           // force the paddle applies to the leg, world x-z (N)
+  limb::Vec2 contact_point;   // force-weighted mean of its contacts with the leg
+  int contacts = 0;           // MuJoCo contacts between this paddle and the leg
+  double along_link = 0.0;    // contact point's distance along its link from the proximal joint
+  double slip = 0.0;          // |along_link - along_link at the reference|, m
+};
+
+struct Measurement {
+  limb::JointVector q;            // thigh and shank angles from horizontal (rad)
+  double ankle = 0.0;             // foot hinge angle (rad)
+  std::array<PaddleReading, 2> paddles;
+  bool leg_touches_platform = false;
+  double trunk_displacement = 0.0;  // pelvis distance from the reference, m
+};
+
+class Sensor {
+ public:
+  explicit Sensor(const Scene& scene);
+  // Records the reference (pelvis position, contact positions along the links)
+  // that slip and trunk displacement are measured from.
+  void set_reference(const mjModel* m, const mjData* d, const ImpedanceController& controller);
+  // Fills `out` without allocating.
+  void read(const mjModel* m, const mjData* d, const ImpedanceController& controller,
+            Measurement& out) const;
+
+ private:
+  const SceneIds& ids_;
+  std::array<double, 2> reference_along_{};
+  std::array<double, 3> reference_pelvis_{};
+};
+
+// Absolute angle of a body's x axis from horizontal in the x-z plane.
+double link_angle(const mjData* d, int body);
+
+}  // namespace limbmpc::sim
