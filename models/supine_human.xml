@@ -31,7 +31,7 @@
 
   <visual>
     <global offwidth="1280" offheight="720"/>
-    <map force="0.005"/>
+    <map force="0.02"/>
     <scale forcewidth="0.02" contactwidth="0.04" contactheight="0.01"/>
   </visual>
 
@@ -53,7 +53,7 @@
   <worldbody>
     <light name="key" pos="0.3 -2 2.5" dir="0 0.6 -0.8" diffuse="0.8 0.8 0.8"/>
     <light name="fill" pos="-1 -1 2" dir="0.3 0.3 -0.9" diffuse="0.3 0.3 0.3"/>
-    <camera name="side" pos="0.15 -2.3 0.35" xyaxes="1 0 0 0 0.12 1" fovy="40"/>
+    <camera name="side" pos="0.1 -2.0 0.28" xyaxes="1 0 0 0 0.08 1" fovy="38"/>
 
     <!-- Red support platform: a trunk block and a leg block, top surface at z = 0. -->
     <geom name="platform_trunk" class="platform" size="0.5 0.4 0.2" pos="-0.48 0 -0.2"/>

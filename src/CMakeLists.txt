@@ -27,14 +27,14 @@ limbmpc_library(limbmpc_mpc
   DEPS limbmpc_limb limbmpc_qp)
 
 limbmpc_library(limbmpc_sim
-  SOURCES sim/scene.cpp sim/impedance.cpp sim/sensing.cpp sim/world.cpp
-  DEPS limbmpc_limb mujoco::mujoco)
+  SOURCES sim/scene.cpp sim/impedance.cpp sim/sensing.cpp sim/world.cpp sim/render.cpp
+  DEPS limbmpc_limb mujoco::mujoco PNG::PNG EGL::EGL)
 target_compile_definitions(limbmpc_sim PRIVATE LIMBMPC_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
 limbmpc_library(limbmpc_experiment
-  SOURCES experiment/config.cpp
-  DEPS limbmpc_limb limbmpc_common)
+  SOURCES experiment/config.cpp experiment/world_setup.cpp
+  DEPS limbmpc_limb limbmpc_common limbmpc_sim limbmpc_mpc)
 
-add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp cli/cmd_qp.cpp cli/qp_file.cpp)
+add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp cli/cmd_qp.cpp cli/qp_file.cpp cli/cmd_render.cpp)
 target_link_libraries(limbmpc PRIVATE limbmpc_experiment limbmpc_qp CLI11::CLI11 limbmpc_warnings)
 set_target_properties(limbmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

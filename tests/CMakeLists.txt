@@ -23,7 +23,7 @@ limbmpc_test(test_qp
 # Its own binary: it interposes malloc to count allocations.
 limbmpc_test(test_no_allocation
   SOURCES alloc/test_no_allocation.cpp support/allocation_counter.cpp
-  DEPS limbmpc_qp limbmpc_testsupport)
+  DEPS limbmpc_qp limbmpc_sim limbmpc_testsupport)
 
 limbmpc_test(test_limb
   SOURCES limb/test_kinematics.cpp limb/test_gravity.cpp limb/test_linearisation.cpp
@@ -38,6 +38,6 @@ limbmpc_test(test_config
   DEPS limbmpc_experiment)
 
 limbmpc_test(test_cli
-  SOURCES cli/test_cli_model.cpp cli/test_cli_qp.cpp
+  SOURCES cli/test_cli_model.cpp cli/test_cli_qp.cpp cli/test_cli_render.cpp
   DEPS limbmpc_experiment)
 add_dependencies(test_cli limbmpc)

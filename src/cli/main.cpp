@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       add_model_command(app),
       add_qp_command(app),
+      add_render_command(app),
   };
 
   try {

@@ -1,6 +1,9 @@
 #include "experiment/config.hpp"
 
+#include <filesystem>
+
 #include "common/yaml_reader.hpp"
+#include "sim/scene.hpp"
 
 namespace limbmpc::experiment {
 namespace {
@@ -83,9 +86,22 @@ void read_model(Reader r, ModelConfig& model) {
   r.done();
 }
 
+void read_scene(Reader r, SceneConfig& scene, const std::string& config_file) {
+  r.read("model", scene.model);
+  if (!scene.model.empty() && !std::filesystem::path(scene.model).is_absolute()) {
+    // Relative to the config file, so that a config and its model travel together.
+    scene.model = (std::filesystem::path(config_file).parent_path() / scene.model).lexically_normal().string();
+  }
+  if (!scene.model.empty() && !std::filesystem::exists(scene.model)) r.fail("model", "no such file: " + scene.model);
+  r.read("timestep", scene.timestep, Range{1e-5, 0.01});
+  r.read("paddle_hinge_damping", scene.paddle_hinge_damping, Range::non_negative());
+  r.done();
+}
+
 Config read_config(const YAML::Node& root, const std::string& name) {
   Config config;
   Reader top(root, name);
+  read_scene(top.map("scene"), config.scene, name);
   read_leg(top.map("leg"), config.leg);
   read_paddles(top, config.leg, config.paddles);
   read_model(top.map("model"), config.model);
@@ -118,6 +134,10 @@ limb::LimbParams limb_from(const Config& config, double mass_scale, double lengt
 }
 
 }  // namespace
+
+std::string scene_path(const Config& config) {
+  return config.scene.model.empty() ? sim::default_scene_path() : config.scene.model;
+}
 
 Config load_config(const std::string& path) { return read_config(yaml::load_file(path), path); }
 

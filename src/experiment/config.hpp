@@ -31,7 +31,15 @@ struct ModelConfig {
   double length_scale = 1.0;
 };
 
+// The MuJoCo scene and what the experiment sets in it from code.
+struct SceneConfig {
+  std::string model;             // MJCF file; empty: the built-in models/supine_human.xml
+  double timestep = 0.001;       // s (1 kHz)
+  double paddle_hinge_damping = 20.0;  // N m s/rad (Eq. 24)
+};
+
 struct Config {
+  SceneConfig scene;
   LegConfig leg;
   std::vector<PaddleConfig> paddles = {{"thigh", 0.2, 1000.0, 600.0},
                                        {"shank", 0.198, 1000.0, 600.0}};
@@ -42,6 +50,9 @@ struct Config {
 // file, line and key for any unknown key, wrong type or non-physical value.
 Config load_config(const std::string& path);
 Config parse_config(const std::string& text, const std::string& name);
+
+// The scene file to load (the built-in one when scene.model is empty).
+std::string scene_path(const Config& config);
 
 // The leg as it really is (world) and as the controller believes it is.
 limb::LimbParams world_limb(const Config& config);

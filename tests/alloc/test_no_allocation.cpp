@@ -7,6 +7,7 @@
 #include "limb/linearisation.hpp"
 #include "qp/active_set_solver.hpp"
 #include "support/allocation_counter.hpp"
+#include "sim/world.hpp"
 #include "support/qp_generators.hpp"
 
 namespace limbmpc {
@@ -52,6 +53,19 @@ TEST(NoAllocation, LinearisingTheLimb) {
   }
   EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(std::isfinite(sum));
+}
+
+TEST(NoAllocation, TheOneKilohertzLoop) {
+  const sim::Scene scene = sim::Scene::load(LIMBMPC_SOURCE_DIR "/models/supine_human.xml");
+  sim::World world(scene, sim::WorldConfig{});
+  world.set_leg_pose(0.2, -0.1);
+  world.place_paddles();
+  sim::Measurement reading;
+  world.step(&reading);  // first reading sizes its vectors
+  testing::CountAllocations counter;
+  for (int k = 0; k < 2000; ++k) world.step(&reading);
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_GT(reading.paddles[0].contacts, 0);
 }
 
 }  // namespace

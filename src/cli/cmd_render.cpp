@@ -1,0 +1,55 @@
+// limbmpc render: a side view of the scene (paper Fig. 1 / Fig. 3) as PNG.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "experiment/world_setup.hpp"
+#include "sim/render.hpp"
+
+namespace limbmpc::cli {
+namespace {
+
+struct RenderCommandOptions {
+  std::string config;
+  std::vector<double> q = {0.2, -0.1};
+  double time = 1.0;
+  std::string out;
+  int width = 1280, height = 720;
+};
+
+int run_render(const RenderCommandOptions& opt) {
+  const experiment::Config config =
+      opt.config.empty() ? experiment::Config{} : experiment::load_config(opt.config);
+  if (opt.q.size() != 2) throw std::invalid_argument("--q needs two angles (thigh,shank)");
+  const sim::Scene scene = sim::Scene::load(experiment::scene_path(config));
+  sim::World world(scene, experiment::world_config(config));
+  world.set_leg_pose(opt.q[0], opt.q[1]);
+  world.place_paddles();
+  // Let the leg settle on the paddles so that contact forces are drawn.
+  const int steps = static_cast<int>(opt.time / world.model()->opt.timestep + 0.5);
+  for (int k = 0; k < steps; ++k) world.step();
+  sim::RenderOptions render;
+  render.width = opt.width;
+  render.height = opt.height;
+  render.translucent_geoms = scene.ids().leg_geoms;
+  sim::render_png(world.model(), world.data(), opt.out, render);
+  std::cerr << "wrote " << opt.out << " (q = " << opt.q[0] << ", " << opt.q[1] << "; t = " << world.time() << " s)\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+  auto opt = std::make_shared<RenderCommandOptions>();
+  CLI::App* sub = app.add_subcommand("render", "Render a side view of the leg held by the paddles to PNG");
+  sub->add_option("--config", opt->config, "YAML config (defaults: the paper's setup)")->check(CLI::ExistingFile);
+  sub->add_option("--q", opt->q, "Thigh and shank angles from horizontal, rad (default 0.2,-0.1)")->delimiter(',');
+  sub->add_option("--time", opt->time, "Seconds to simulate the hold before the picture (default 1)")
+      ->check(CLI::Range(0.0, 600.0));
+  sub->add_option("--out", opt->out, "PNG file to write")->required();
+  sub->add_option("--width", opt->width, "Pixels (at most 1280)")->check(CLI::Range(16, 1280));
+  sub->add_option("--height", opt->height, "Pixels (at most 720)")->check(CLI::Range(16, 720));
+  return {sub, [opt] { return run_render(*opt); }};
+}
+
+}  // namespace limbmpc::cli
