@@ -87,6 +87,7 @@ TEST(World, StaticHoldAtTheStartPoseMatchesTheQuasistaticModel) {
   w.reset_reference();
   const Hold h = hold(w, 10.0, start);
   EXPECT_LE(h.worst_angle_error, 0.01);
+  RecordProperty("worst_angle_error_rad", std::to_string(h.worst_angle_error));
 
   // Against the planar model of the simulated leg that placed the paddles.
   for (int i = 0; i < 2; ++i) {
