@@ -23,7 +23,7 @@ limbmpc_library(limbmpc_qp
   DEPS Eigen3::Eigen NLopt::nlopt_cxx)
 
 limbmpc_library(limbmpc_mpc
-  SOURCES mpc/fig2_qp.cpp
+  SOURCES mpc/fig2_qp.cpp mpc/trajectory.cpp mpc/controller.cpp
   DEPS limbmpc_limb limbmpc_qp)
 
 limbmpc_library(limbmpc_sim
@@ -32,9 +32,10 @@ limbmpc_library(limbmpc_sim
 target_compile_definitions(limbmpc_sim PRIVATE LIMBMPC_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
 limbmpc_library(limbmpc_experiment
-  SOURCES experiment/config.cpp experiment/world_setup.cpp
+  SOURCES experiment/config.cpp experiment/world_setup.cpp experiment/trial.cpp experiment/metrics.cpp
+          experiment/trial_output.cpp
   DEPS limbmpc_limb limbmpc_common limbmpc_sim limbmpc_mpc)
 
-add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp cli/cmd_qp.cpp cli/qp_file.cpp cli/cmd_render.cpp)
+add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp cli/cmd_qp.cpp cli/qp_file.cpp cli/cmd_render.cpp cli/cmd_trial.cpp)
 target_link_libraries(limbmpc PRIVATE limbmpc_experiment limbmpc_qp CLI11::CLI11 limbmpc_warnings)
 set_target_properties(limbmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

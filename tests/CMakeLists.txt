@@ -33,6 +33,15 @@ limbmpc_test(test_sim
   SOURCES sim/test_world.cpp
   DEPS limbmpc_sim)
 
+limbmpc_test(test_mpc
+  SOURCES mpc/test_mpc.cpp
+  DEPS limbmpc_mpc)
+
+limbmpc_test(test_trial
+  SOURCES experiment/test_trial.cpp
+  DEPS limbmpc_experiment)
+add_dependencies(test_trial limbmpc)
+
 limbmpc_test(test_config
   SOURCES experiment/test_config.cpp
   DEPS limbmpc_experiment)

@@ -21,5 +21,6 @@ struct Command {
 Command add_model_command(CLI::App& app);
 Command add_qp_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
+Command add_trial_command(CLI::App& app);
 
 }  // namespace limbmpc::cli

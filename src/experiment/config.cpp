@@ -98,10 +98,64 @@ void read_scene(Reader r, SceneConfig& scene, const std::string& config_file) {
   r.done();
 }
 
+void read_pair(Reader& r, const std::string& key, std::pair<double, double>& value) {
+  std::vector<double> v = {value.first, value.second};
+  r.read(key, v, 2, Range{-10.0, 10.0});
+  if (v[0] > v[1]) r.fail(key, "minimum exceeds maximum");
+  value = {v[0], v[1]};
+}
+
+void read_controller(Reader r, ControllerConfig& c) {
+  r.read("rate_hz", c.rate_hz, Range{0.1, 1000.0});
+  Reader w = r.map("weights");
+  w.read("alpha", c.mpc.weights.alpha, Range::non_negative());
+  w.read("beta", c.mpc.weights.beta, Range::non_negative());
+  w.read("gamma", c.mpc.weights.gamma, Range::non_negative());
+  w.done();
+  Reader l = r.map("limits");
+  read_pair(l, "hip", c.mpc.limits.joint[0]);
+  read_pair(l, "knee", c.mpc.limits.joint[1]);
+  l.read("step", c.mpc.limits.step, Range::positive());
+  l.read("mu", c.mpc.limits.mu, Range::non_negative());
+  l.read("f_break", c.mpc.limits.f_break, Range::non_negative());
+  l.read("f_discomfort", c.mpc.limits.f_discomfort, Range::positive());
+  if (c.mpc.limits.f_break >= c.mpc.limits.f_discomfort) l.fail("f_break", "must be below f_discomfort");
+  l.done();
+  std::string backend = qp::to_string(c.mpc.backend);
+  r.read_choice("solver", backend, {"active_set", "nlopt"});
+  c.mpc.backend = qp::parse_backend(backend);
+  r.read("soft_mode", c.mpc.soft_mode);
+  r.read("geometric_stiffness", c.mpc.geometric_stiffness);
+  r.read("infeasible_streak", c.infeasible_streak, 1, 1000000);
+  r.done();
+}
+
+void read_protocol(Reader r, ProtocolConfig& p) {
+  r.read("start", p.start, 2, Range{-3.2, 3.2});
+  r.read("goal", p.goal, 2, Range{-3.2, 3.2});
+  r.read("q_step", p.trajectory.q_step, Range{1e-4, 1.0});
+  r.read("q_thresh", p.trajectory.q_thresh, Range::positive());
+  r.read("q_thresh_goal", p.trajectory.q_thresh_goal, Range::positive());
+  r.read("hold_time", p.hold_time, Range::non_negative());
+  r.read("settle_time", p.settle_time, Range::non_negative());
+  r.read("speed", p.speed, Range::positive());
+  r.read("cap_factor", p.cap_factor, Range{1.0, 100.0});
+  r.done();
+}
+
+void read_metrics(Reader r, MetricsConfig& m) {
+  r.read("max_slip", m.max_slip, Range::positive());
+  r.read("lost_contact_time", m.lost_contact_time, Range::positive());
+  r.done();
+}
+
 Config read_config(const YAML::Node& root, const std::string& name) {
   Config config;
   Reader top(root, name);
   read_scene(top.map("scene"), config.scene, name);
+  read_controller(top.map("controller"), config.controller);
+  read_protocol(top.map("protocol"), config.protocol);
+  read_metrics(top.map("metrics"), config.metrics);
   read_leg(top.map("leg"), config.leg);
   read_paddles(top, config.leg, config.paddles);
   read_model(top.map("model"), config.model);
@@ -139,10 +193,72 @@ std::string scene_path(const Config& config) {
   return config.scene.model.empty() ? sim::default_scene_path() : config.scene.model;
 }
 
-Config load_config(const std::string& path) { return read_config(yaml::load_file(path), path); }
+void apply_override(YAML::Node& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw yaml::ConfigError("--set " + assignment + ": expected key=value");
+  const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw yaml::ConfigError("--set " + path + ": the value is not valid YAML: " + e.msg);
+  }
+  // Re-create the value without positions, so that errors say "--set".
+  const YAML::Node fresh = YAML::Load(YAML::Dump(value));
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  // Walk "a.b[2].c", creating maps on the way; a list must exist already.
+  YAML::Node node = root;
+  std::size_t at = 0;
+  std::vector<std::pair<std::string, int>> parts;  // key, or index (>= 0)
+  while (at < path.size()) {
+    const auto next = path.find_first_of(".[", at);
+    const std::string key = path.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    if (!key.empty()) parts.push_back({key, -1});
+    if (next == std::string::npos) break;
+    if (path[next] == '[') {
+      const auto close = path.find(']', next);
+      if (close == std::string::npos) throw yaml::ConfigError("--set " + path + ": unclosed [");
+      parts.push_back({"", std::stoi(path.substr(next + 1, close - next - 1))});
+      at = close + 1;
+      if (at < path.size() && path[at] == '.') ++at;
+    } else {
+      at = next + 1;
+    }
+  }
+  if (parts.empty()) throw yaml::ConfigError("--set " + assignment + ": empty key");
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const bool last = i + 1 == parts.size();
+    const auto& [key, index] = parts[i];
+    if (index >= 0) {
+      if (!node.IsSequence() || index >= static_cast<int>(node.size()))
+        throw yaml::ConfigError("--set " + path + ": index [" + std::to_string(index) +
+                                "] needs that list in the config file itself");
+      if (last) node[index] = fresh;
+      else node.reset(node[index]);
+      continue;
+    }
+    if (!node.IsMap() && !node.IsNull()) throw yaml::ConfigError("--set " + path + ": '" + key + "' is inside a non-mapping");
+    if (last) {
+      node[key] = fresh;
+    } else {
+      if (!node[key] || node[key].IsNull()) node[key] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node child = node[key];
+      node.reset(child);
+    }
+  }
+}
 
-Config parse_config(const std::string& text, const std::string& name) {
-  return read_config(yaml::load_string(text, name), name);
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  YAML::Node root = yaml::load_file(path);
+  for (const auto& o : overrides) apply_override(root, o);
+  return read_config(root, path);
+}
+
+Config parse_config(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+  YAML::Node root = yaml::load_string(text, name);
+  for (const auto& o : overrides) apply_override(root, o);
+  return read_config(root, name);
 }
 
 limb::LimbParams world_limb(const Config& config) {

@@ -2,10 +2,14 @@
 // values as defaults. See configs/README.md for the schema.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
 
 #include "limb/limb_params.hpp"
+#include "mpc/controller.hpp"
+#include "mpc/trajectory.hpp"
 
 namespace limbmpc::experiment {
 
@@ -38,8 +42,36 @@ struct SceneConfig {
   double paddle_hinge_damping = 20.0;  // N m s/rad (Eq. 24)
 };
 
+// The MPC (Fig. 2 and Sec. IV-A): weights, limits, rate and QP backend.
+struct ControllerConfig {
+  double rate_hz = 3.0;
+  mpc::MpcParams mpc;
+  // This many soft-mode steps in a row end the trial ("hard-infeasible QP streak").
+  int infeasible_streak = 45;
+};
+
+// The trial protocol (Sec. IV-B, IV-D, and the authors' main loop).
+struct ProtocolConfig {
+  std::vector<double> start = {0.2, -0.1};     // rad, thigh and shank from horizontal
+  std::vector<double> goal = {0.628, 0.385};   // rad: the paper's Goal 1
+  mpc::TrajectoryParams trajectory;
+  double hold_time = 5.0;      // s within q_thresh_goal that ends a movement
+  double settle_time = 2.0;    // s of passive hold after the paddles are placed
+  double speed = 0.017;        // rad/s: T = max|dq| / speed (Sec. IV-E)
+  double cap_factor = 3.0;     // a phase not finished after cap_factor x its allowed time ends the trial
+};
+
+// Success criteria (Sec. IV-E).
+struct MetricsConfig {
+  double max_slip = 0.015;     // m
+  double lost_contact_time = 1.0;  // s without contact on a paddle that ends the trial
+};
+
 struct Config {
   SceneConfig scene;
+  ControllerConfig controller;
+  ProtocolConfig protocol;
+  MetricsConfig metrics;
   LegConfig leg;
   std::vector<PaddleConfig> paddles = {{"thigh", 0.2, 1000.0, 600.0},
                                        {"shank", 0.198, 1000.0, 600.0}};
@@ -48,8 +80,15 @@ struct Config {
 
 // Reads a config file over the defaults. Throws yaml::ConfigError naming
 // file, line and key for any unknown key, wrong type or non-physical value.
-Config load_config(const std::string& path);
-Config parse_config(const std::string& text, const std::string& name);
+// `overrides` are "dotted.key=value" strings (value in YAML syntax, e.g.
+// protocol.goal=[0.5,0.1]), applied before validation and reported as
+// coming from --set.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+Config parse_config(const std::string& text, const std::string& name,
+                    const std::vector<std::string>& overrides = {});
+
+// Applies one override to a YAML tree; throws yaml::ConfigError if malformed.
+void apply_override(YAML::Node& root, const std::string& assignment);
 
 // The scene file to load (the built-in one when scene.model is empty).
 std::string scene_path(const Config& config);

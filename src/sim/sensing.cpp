@@ -54,11 +54,13 @@ void Sensor::read(const mjModel* m, const mjData* d, const ImpedanceController& 
   for (int i = 0; i < 2; ++i) {
     PaddleReading& p = out.paddles[i];
     if (p.contacts > 0) p.contact_point = weighted[i] / weight[i];
-    // Position along the link from its proximal joint (the body origin).
-    const mjtNum* x = d->xpos + 3 * links[i];
+    // Positions along the link from its proximal joint (the body origin).
+    const limb::Vec2 joint(d->xpos[3 * links[i]], d->xpos[3 * links[i] + 2]);
     const limb::Vec2 axis(std::cos(out.q[i]), std::sin(out.q[i]));
-    p.along_link = p.contacts > 0 ? (p.contact_point - limb::Vec2(x[0], x[2])).dot(axis) : p.along_link;
+    p.along_link = (p.position - joint).dot(axis);
     p.slip = std::abs(p.along_link - reference_along_[i]);
+    if (p.contacts > 0) p.contact_along_link = (p.contact_point - joint).dot(axis);
+    p.contact_shift = std::abs(p.contact_along_link - reference_contact_[i]);
   }
   const mjtNum* pelvis = d->xpos + 3 * ids_.pelvis;
   double sq = 0.0;
@@ -68,11 +70,15 @@ void Sensor::read(const mjModel* m, const mjData* d, const ImpedanceController& 
 
 void Sensor::set_reference(const mjModel* m, const mjData* d, const ImpedanceController& controller) {
   reference_along_ = {0.0, 0.0};
+  reference_contact_ = {0.0, 0.0};
   const mjtNum* pelvis = d->xpos + 3 * ids_.pelvis;
   for (int k = 0; k < 3; ++k) reference_pelvis_[k] = pelvis[k];
   Measurement now;
   read(m, d, controller, now);
-  for (int i = 0; i < 2; ++i) reference_along_[i] = now.paddles[i].along_link;
+  for (int i = 0; i < 2; ++i) {
+    reference_along_[i] = now.paddles[i].along_link;
+    reference_contact_[i] = now.paddles[i].contact_along_link;
+  }
 }
 
 }  // namespace limbmpc::sim

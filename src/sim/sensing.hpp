@@ -18,8 +18,17 @@ struct PaddleReading {
   limb::Vec2 force;           // force the paddle applies to the leg, world x-z (N)
   limb::Vec2 contact_point;   // force-weighted mean of its contacts with the leg
   int contacts = 0;           // MuJoCo contacts between this paddle and the leg
-  double along_link = 0.0;    // contact point's distance along its link from the proximal joint
-  double slip = 0.0;          // |along_link - along_link at the reference|, m
+  // Paddle centre's distance along its link from the proximal joint, and
+  // slip: how far that has moved since the reference (the paper: "the end
+  // effectors ... slip along the leg ... away from their starting
+  // positions"). Rolling on the curved limb does not move it to first order.
+  double along_link = 0.0;
+  double slip = 0.0;  // m
+  // The contact point's (centre of pressure's) shift along the link since the
+  // reference. It also moves when the damped paddle hinge lags the leg and
+  // the force's offset supplies the damping torque, without any sliding.
+  double contact_along_link = 0.0;
+  double contact_shift = 0.0;  // m
 };
 
 struct Measurement {
@@ -43,6 +52,7 @@ class Sensor {
  private:
   const SceneIds& ids_;
   std::array<double, 2> reference_along_{};
+  std::array<double, 2> reference_contact_{};
   std::array<double, 3> reference_pelvis_{};
 };
 

@@ -1,0 +1,18 @@
+// Trial metrics (paper Sec. IV-E) from the recorded MPC steps.
+#pragma once
+
+#include <vector>
+
+#include "experiment/trial.hpp"
+
+namespace limbmpc::experiment {
+
+// Coefficient of determination of a least-squares line y ~ a + b t.
+// NaN when y does not vary (a line fits trivially; nothing to judge).
+double linear_fit_r2(const std::vector<double>& t, const std::vector<double>& y);
+
+// Fills every metric but those the runner knows first hand (reached_goal,
+// times, failure, platform contact, trunk, step counts), then decides success.
+void compute_metrics(const Config& config, TrialResult& trial);
+
+}  // namespace limbmpc::experiment

@@ -1,0 +1,248 @@
+#include "experiment/trial.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "experiment/metrics.hpp"
+#include "experiment/world_setup.hpp"
+#include "mpc/trajectory.hpp"
+#include "sim/world.hpp"
+
+namespace limbmpc::experiment {
+
+const char* to_string(Phase phase) {
+  switch (phase) {
+    case Phase::settle: return "settle";
+    case Phase::lift: return "lift";
+    case Phase::hold_goal: return "hold_goal";
+    case Phase::lower: return "lower";
+    case Phase::hold_start: return "hold_start";
+  }
+  return "unknown";
+}
+
+namespace {
+
+limb::JointVector joints(const std::vector<double>& v) {
+  limb::JointVector q(2);
+  q << v[0], v[1];
+  return q;
+}
+
+std::string active_set_text(const qp::ActiveSet& active, int rows) {
+  std::string s;
+  for (const auto& a : active) {
+    if (!s.empty()) s += ' ';
+    s += (a.index < rows ? "r" + std::to_string(a.index) : "b" + std::to_string(a.index - rows)) +
+         (a.upper ? ":u" : ":l");
+  }
+  return s;
+}
+
+bool finite(const sim::Measurement& r) {
+  if (!r.q.allFinite()) return false;
+  for (const auto& p : r.paddles)
+    if (!p.force.allFinite() || !p.position.allFinite()) return false;
+  return true;
+}
+
+// Runs the MPC loop for one phase until `done` says so or the phase's cap.
+class TrialRunner {
+ public:
+  TrialRunner(const sim::Scene& scene, const Config& config)
+      : config_(config), world_(scene, world_config(config)), period_(1.0 / config.controller.rate_hz) {}
+
+  TrialResult run() {
+    TrialResult out;
+    TrialMetrics& m = out.metrics;
+    const limb::JointVector start = joints(config_.protocol.start), goal = joints(config_.protocol.goal);
+    m.allowed_time = (goal - start).lpNorm<Eigen::Infinity>() / config_.protocol.speed;
+
+    world_.set_leg_pose(start[0], start[1]);
+    const sim::Placement placement = world_.place_paddles();
+    for (double t = 0.0; t < config_.protocol.settle_time; t += world_.model()->opt.timestep) world_.step();
+    world_.measure(reading_);
+    m.settle_error = (reading_.q - start).lpNorm<Eigen::Infinity>();
+    if (m.settle_error > config_.protocol.trajectory.q_thresh_goal) {
+      // The authors moved the leg to the start pose with the controller and
+      // the true leg's parameters; so do we, from where it settled.
+      mpc::MpcController settler(placement.true_leg, config_.controller.mpc);
+      if (!movement(settler, Phase::settle, reading_.q, start, 30.0, out, /*record=*/false)) {
+        m.failure = "could not settle at the start pose: " + m.failure;
+        return finish(out);
+      }
+    }
+    world_.reset_reference();
+    time_zero_ = world_.time();
+    next_mpc_ = time_zero_;
+
+    mpc::MpcController controller(controller_limb(config_), config_.controller.mpc);
+    const double move_cap = config_.protocol.cap_factor * std::max(m.allowed_time, period_);
+    const double hold_cap = config_.protocol.cap_factor * std::max(config_.protocol.hold_time, period_);
+    double phase_start = elapsed();
+    if (!movement(controller, Phase::lift, start, goal, move_cap, out, true)) return finish(out);
+    m.reached_goal = true;
+    m.time_to_goal = elapsed() - phase_start;
+    if (!hold(controller, Phase::hold_goal, goal, hold_cap, out)) return finish(out);
+    phase_start = elapsed();
+    if (!movement(controller, Phase::lower, goal, start, move_cap, out, true)) return finish(out);
+    m.returned = true;
+    m.time_to_start = elapsed() - phase_start;
+    if (!hold(controller, Phase::hold_start, start, hold_cap, out)) return finish(out);
+    return finish(out);
+  }
+
+ private:
+  // Trial time on the physics step grid (whole steps since the trial began),
+  // so that recorded times read 0.334, not 0.33399999999996.
+  double on_grid(double t) const {
+    const double dt = world_.model()->opt.timestep;
+    return std::round(t / dt) * dt;
+  }
+  double elapsed() const { return on_grid(world_.time() - time_zero_); }
+  // The reading is taken at the start of the last step.
+  double reading_time() const { return on_grid(world_.time() - world_.model()->opt.timestep - time_zero_); }
+
+  // Steps physics up to the next MPC instant and reads the state there.
+  // Returns false (with a failure) if the simulation became unstable.
+  bool advance(TrialResult& out) {
+    const double dt = world_.model()->opt.timestep;
+    while (world_.time() + 0.5 * dt < next_mpc_) world_.step();
+    world_.step(&reading_);
+    next_mpc_ += period_;
+    if (!finite(reading_) || world_.data()->warning[mjWARN_BADQACC].number > 0) {
+      out.metrics.failure = "simulation unstable";
+      return false;
+    }
+    for (int i = 0; i < 2; ++i) {
+      if (reading_.paddles[i].contacts > 0) no_contact_since_[i] = -1.0;
+      else if (no_contact_since_[i] < 0.0) no_contact_since_[i] = world_.time();
+      if (no_contact_since_[i] >= 0.0 && world_.time() - no_contact_since_[i] > config_.metrics.lost_contact_time) {
+        out.metrics.failure = std::string("lost contact (") + (i == 0 ? "thigh" : "shank") + " paddle)";
+        return false;
+      }
+    }
+    out.metrics.platform_contact |= reading_.leg_touches_platform;
+    out.metrics.max_trunk_displacement = std::max(out.metrics.max_trunk_displacement, reading_.trunk_displacement);
+    return true;
+  }
+
+  // One MPC step toward `target`; records it. Returns false on a failure.
+  bool control(mpc::MpcController& controller, Phase phase, int waypoint, const limb::JointVector& target,
+               TrialResult& out, bool record) {
+    mpc::MeasuredState state;
+    state.q = reading_.q;
+    state.force.resize(4);
+    for (int i = 0; i < 2; ++i) state.force.segment<2>(2 * i) = reading_.paddles[i].force;
+    const auto t0 = std::chrono::steady_clock::now();
+    controller.step(state, target - reading_.q, step_);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (int i = 0; i < 2; ++i)
+      world_.controller().set_equilibrium(i, world_.controller().equilibrium(i) + step_.dx_eq.segment<2>(2 * i));
+    TrialMetrics& m = out.metrics;
+    streak_ = step_.kind == mpc::StepKind::hard ? 0 : streak_ + 1;
+    if (!record) return streak_ < config_.controller.infeasible_streak;
+    ++m.mpc_steps;
+    m.soft_steps += step_.kind == mpc::StepKind::soft;
+    m.failed_steps += step_.kind == mpc::StepKind::failed;
+    m.qp_iterations += step_.iterations;
+
+    StepRecord r;
+    r.time = reading_time();
+    r.phase = phase;
+    r.waypoint = waypoint;
+    r.q = reading_.q;
+    r.q_des = target;
+    r.x_eq.resize(4);
+    r.paddle.resize(4);
+    r.force = state.force;
+    const limb::ContactVector normals = controller.model().contact_normals(reading_.q);
+    const limb::ContactVector tangents = controller.model().contact_tangents(reading_.q);
+    for (int i = 0; i < 2; ++i) {
+      r.x_eq.segment<2>(2 * i) = world_.controller().equilibrium(i);
+      r.paddle.segment<2>(2 * i) = reading_.paddles[i].position;
+      r.normal_force[i] = -normals.segment<2>(2 * i).dot(reading_.paddles[i].force);
+      r.tangential_force[i] = tangents.segment<2>(2 * i).dot(reading_.paddles[i].force);
+      r.slip[i] = reading_.paddles[i].slip;
+      r.contact_shift[i] = reading_.paddles[i].contact_shift;
+      m.max_force = std::max(m.max_force, reading_.paddles[i].force.norm());
+    }
+    r.q_predicted = step_.q_predicted;
+    r.f_predicted = step_.f_predicted;
+    r.kind = step_.kind;
+    r.status = step_.status;
+    r.iterations = step_.iterations;
+    r.active = active_set_text(step_.active, controller.last_problem().rows());
+    r.relaxed = static_cast<int>(step_.relaxed.size());
+    r.platform = reading_.leg_touches_platform;
+    r.solve_seconds = seconds;
+    out.steps.push_back(std::move(r));
+    if (streak_ >= config_.controller.infeasible_streak) {
+      m.failure = "hard-infeasible QP streak (" + std::to_string(streak_) + " steps) in " + to_string(phase);
+      return false;
+    }
+    return true;
+  }
+
+  bool movement(mpc::MpcController& controller, Phase phase, const limb::JointVector& from,
+                const limb::JointVector& to, double cap, TrialResult& out, bool record) {
+    mpc::WaypointFollower follower(mpc::straight_waypoints(from, to, config_.protocol.trajectory.q_step),
+                                   config_.protocol.trajectory);
+    const double begin = world_.time();
+    if (!record) next_mpc_ = world_.time();
+    for (;;) {
+      if (!advance(out)) return false;
+      if (follower.at_goal(reading_.q)) return true;
+      if (world_.time() - begin > cap) {
+        out.metrics.failure = std::string("timeout in ") + to_string(phase) +
+                              (out.metrics.platform_contact ? " (the leg touched the platform)" : "");
+        return false;
+      }
+      const limb::JointVector& target = follower.update(reading_.q);
+      if (!control(controller, phase, follower.active_index(), target, out, record)) return false;
+    }
+  }
+
+  bool hold(mpc::MpcController& controller, Phase phase, const limb::JointVector& target, double cap,
+            TrialResult& out) {
+    const double begin = world_.time();
+    double inside_since = -1.0;
+    for (;;) {
+      if (!advance(out)) return false;
+      const bool inside = (reading_.q - target).lpNorm<Eigen::Infinity>() <= config_.protocol.trajectory.q_thresh_goal;
+      if (!inside) inside_since = -1.0;
+      else if (inside_since < 0.0) inside_since = world_.time();
+      if (inside_since >= 0.0 && world_.time() - inside_since >= config_.protocol.hold_time - 1e-9) return true;
+      if (world_.time() - begin > cap) {
+        out.metrics.failure = std::string("timeout in ") + to_string(phase);
+        return false;
+      }
+      if (!control(controller, phase, 0, target, out, true)) return false;
+    }
+  }
+
+  TrialResult& finish(TrialResult& out) {
+    compute_metrics(config_, out);
+    out.metrics.simulated_time = elapsed();
+    return out;
+  }
+
+  const Config& config_;
+  sim::World world_;
+  double period_;
+  double time_zero_ = 0.0, next_mpc_ = 0.0;
+  sim::Measurement reading_;
+  mpc::MpcStep step_;
+  int streak_ = 0;
+  double no_contact_since_[2] = {-1.0, -1.0};
+};
+
+}  // namespace
+
+TrialResult run_trial(const sim::Scene& scene, const Config& config) {
+  TrialRunner runner(scene, config);
+  return runner.run();
+}
+
+}  // namespace limbmpc::experiment

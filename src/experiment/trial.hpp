@@ -1,0 +1,75 @@
+// One lift-hold-lower trial (paper Sec. IV-B, IV-D and the authors' main loop):
+// place the paddles and settle the leg at the start pose, follow waypoints
+// to the goal, hold it, lower back, hold again; the MPC runs at
+// controller.rate_hz of simulated time, MuJoCo at the scene's timestep.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiment/config.hpp"
+#include "mpc/controller.hpp"
+#include "sim/scene.hpp"
+
+namespace limbmpc::experiment {
+
+enum class Phase { settle, lift, hold_goal, lower, hold_start };
+const char* to_string(Phase phase);
+
+// One MPC step, as recorded in steps.csv.
+struct StepRecord {
+  double time = 0.0;          // s since the trial started (after settling)
+  Phase phase = Phase::lift;
+  int waypoint = 0;
+  limb::Vec2 q, q_des;        // measured angles and the active waypoint
+  limb::ContactVector x_eq;   // equilibrium positions after this step (world x-z)
+  limb::ContactVector paddle; // paddle centres
+  limb::ContactVector force;  // measured force on the leg per paddle
+  limb::Vec2 normal_force, tangential_force;  // -n'f and c'f per paddle (model normals)
+  limb::Vec2 q_predicted;
+  limb::ContactVector f_predicted;
+  mpc::StepKind kind = mpc::StepKind::hard;
+  qp::Status status = qp::Status::optimal;
+  int iterations = 0;
+  std::string active;         // active constraints, e.g. "r1:u b0:l"
+  int relaxed = 0;            // constraints relaxed in soft mode
+  limb::Vec2 slip;            // m, paddle centre along the link since the start
+  limb::Vec2 contact_shift;   // m, contact point along the link since the start
+  bool platform = false;
+  double solve_seconds = 0.0; // wall clock: written to timing.csv only
+};
+
+struct TrialMetrics {
+  bool success = false;
+  std::string failure;          // empty on success
+  double allowed_time = 0.0;    // T = max|goal - start| / speed
+  bool reached_goal = false, returned = false;
+  double time_to_goal = -1.0, time_to_start = -1.0;  // s from the start of each movement
+  double mean_slip_cm = 0.0;    // mean over paddles of each paddle's largest slip
+  double max_slip_cm = 0.0;
+  double max_contact_shift_cm = 0.0;  // largest centre-of-pressure shift (not used for success)
+  double r2[2][2] = {{0, 0}, {0, 0}};  // [lift, lower][thigh, shank]
+  double mean_r2 = 0.0;
+  double max_force = 0.0;       // N, largest paddle force at an MPC step
+  bool platform_contact = false;
+  double max_trunk_displacement = 0.0;  // m
+  int mpc_steps = 0, soft_steps = 0, failed_steps = 0;
+  long qp_iterations = 0;
+  // One-step prediction of the linear model: RMS of (measured - predicted)
+  // at the next MPC step, and RMS of the measured change itself for scale.
+  double prediction_rms_q = 0.0, change_rms_q = 0.0;   // rad
+  double prediction_rms_f = 0.0, change_rms_f = 0.0;   // N
+  double settle_error = 0.0;    // rad, after settling, before the trial
+  double simulated_time = 0.0;  // s
+};
+
+struct TrialResult {
+  std::vector<StepRecord> steps;
+  TrialMetrics metrics;
+};
+
+// Runs a trial. Never throws for a trial that fails: that is a result with a
+// reason. Throws only for a config that cannot describe a trial.
+TrialResult run_trial(const sim::Scene& scene, const Config& config);
+
+}  // namespace limbmpc::experiment

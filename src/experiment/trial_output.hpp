@@ -1,0 +1,24 @@
+// A trial's files: steps.csv (one row per MPC step), summary.json (the
+// metrics) and timing.csv (wall-clock solve times, kept apart so that the
+// other two are byte-identical between runs). Each file is written to a
+// temporary name and renamed, so a reader never sees half a file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "experiment/trial.hpp"
+
+namespace limbmpc::experiment {
+
+void write_steps_csv(const std::filesystem::path& path, const TrialResult& trial);
+void write_summary_json(const std::filesystem::path& path, const TrialResult& trial, const std::string& id);
+void write_timing_csv(const std::filesystem::path& path, const TrialResult& trial);
+
+// All three into `dir` (created if needed).
+void write_trial(const std::filesystem::path& dir, const TrialResult& trial, const std::string& id);
+
+// Writes `text` to path atomically (temporary file in the same folder, then rename).
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace limbmpc::experiment

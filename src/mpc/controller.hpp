@@ -1,0 +1,75 @@
+// The one-step MPC (paper Sec. III-D): from a measured state, linearise the
+// controller's own leg model, assemble the Fig. 2 QP, solve it and return the
+// change of the paddles' equilibrium positions with its predictions.
+//
+// When the hard QP is infeasible the elastic problem is solved instead (all
+// rows soft, the step limits hard) and the step says so; if even that fails
+// the step is zero and its status says why. Nothing falls back silently.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "limb/linearisation.hpp"
+#include "mpc/fig2_qp.hpp"
+#include "qp/soft_constraints.hpp"
+#include "qp/solver.hpp"
+
+namespace limbmpc::mpc {
+
+struct MpcParams {
+  CostWeights weights;
+  QpLimits limits;
+  qp::Backend backend = qp::Backend::active_set;
+  bool soft_mode = true;
+  bool geometric_stiffness = false;  // exact derivative instead of Eq. 17's constant J
+};
+
+// What the controller is given (the paper: current configuration, paddle
+// positions, applied forces).
+struct MeasuredState {
+  limb::JointVector q;
+  limb::ContactVector force;  // f_robot per contact, stacked
+};
+
+enum class StepKind { hard, soft, failed };
+const char* to_string(StepKind kind);
+
+struct MpcStep {
+  limb::ContactVector dx_eq;        // change of the equilibrium positions (zero if failed)
+  StepKind kind = StepKind::failed;
+  qp::Status status = qp::Status::failed;  // of the QP whose answer was used (or the hard one if failed)
+  int iterations = 0;
+  qp::ActiveSet active;
+  std::vector<qp::Relaxation> relaxed;
+  limb::JointVector q_predicted;    // q + Q dx
+  limb::ContactVector f_predicted;  // f + F dx
+  double condition_number = 0.0;
+  std::string message;              // why a step failed
+};
+
+class MpcController {
+ public:
+  MpcController(limb::LimbParams model, MpcParams params);
+
+  // Solves into `out`, warm-starting from the previous step's active set.
+  void step(const MeasuredState& state, const limb::JointVector& dq_des, MpcStep& out);
+
+  const limb::LimbModel& model() const { return model_; }
+  const MpcParams& params() const { return params_; }
+  // The last QP assembled (for recording and benchmarks).
+  const qp::Problem& last_problem() const { return problem_; }
+
+ private:
+  limb::LimbModel model_;
+  MpcParams params_;
+  std::unique_ptr<qp::QpSolver> solver_;
+  qp::ElasticSolver elastic_;
+  qp::SoftOptions soft_;
+  qp::Problem problem_;
+  qp::Result result_;
+  qp::ActiveSet warm_;
+  bool have_warm_ = false;
+};
+
+}  // namespace limbmpc::mpc

@@ -1,0 +1,89 @@
+// End-to-end trials in MuJoCo, and the metrics they are judged by.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "experiment/metrics.hpp"
+#include "experiment/trial.hpp"
+#include "experiment/trial_output.hpp"
+#include "support/run_command.hpp"
+
+namespace limbmpc::experiment {
+namespace {
+
+const sim::Scene& scene() {
+  static const sim::Scene s = sim::Scene::load(LIMBMPC_SOURCE_DIR "/models/supine_human.xml");
+  return s;
+}
+
+TEST(Metrics, LinearFitR2) {
+  std::vector<double> t, line, noisy;
+  for (int i = 0; i < 20; ++i) {
+    t.push_back(i);
+    line.push_back(0.3 + 0.02 * i);
+    noisy.push_back(0.3 + 0.02 * i + (i % 2 ? 0.01 : -0.01));
+  }
+  EXPECT_NEAR(linear_fit_r2(t, line), 1.0, 1e-12);
+  // By hand: SS_tot of y, SS_res of the fit; the alternating +-0.01 is nearly orthogonal to t.
+  const double r2 = linear_fit_r2(t, noisy);
+  EXPECT_GT(r2, 0.98);
+  EXPECT_LT(r2, 0.999);
+  EXPECT_TRUE(std::isnan(linear_fit_r2(t, std::vector<double>(20, 0.5))));  // nothing moved
+}
+
+// The paper's Goal 1 with nominal stiffness and model (the CI smoke run).
+TEST(Trial, SmokeGoal1MeetsThePapersThresholds) {
+  const Config config = parse_config("", "<defaults>");
+  const TrialResult r = run_trial(scene(), config);
+  const TrialMetrics& m = r.metrics;
+  EXPECT_TRUE(m.success) << m.failure;
+  EXPECT_LT(m.time_to_goal, m.allowed_time);
+  EXPECT_LT(m.time_to_start, m.allowed_time);
+  EXPECT_LT(m.max_slip_cm, 1.5);
+  EXPECT_GE(m.mean_r2, 0.99);
+  EXPECT_LE(m.max_force, 150.0);
+  EXPECT_FALSE(m.platform_contact);
+  EXPECT_LT(m.max_trunk_displacement, 0.002);
+  // The linear model predicts the next step better than "nothing changes".
+  EXPECT_LT(m.prediction_rms_q, m.change_rms_q);
+  EXPECT_LT(m.prediction_rms_f, m.change_rms_f);
+  RecordProperty("time_to_goal", std::to_string(m.time_to_goal));
+  RecordProperty("mean_r2", std::to_string(m.mean_r2));
+  RecordProperty("max_force", std::to_string(m.max_force));
+  RecordProperty("mean_slip_cm", std::to_string(m.mean_slip_cm));
+  RecordProperty("max_contact_shift_cm", std::to_string(m.max_contact_shift_cm));
+
+  // Same config, same binary: byte-identical files.
+  testing::TempDir a, b;
+  write_trial(a.path(), r, "goal1");
+  write_trial(b.path(), run_trial(scene(), config), "goal1");
+  EXPECT_EQ(testing::read_text(a / "steps.csv"), testing::read_text(b / "steps.csv"));
+  EXPECT_EQ(testing::read_text(a / "summary.json"), testing::read_text(b / "summary.json"));
+}
+
+TEST(Trial, LowShankGoalHitsThePlatformAndFailsWithAReason) {
+  // Thigh 0.157 rad with the shank pointing down: the heel meets the platform.
+  const Config config = parse_config("protocol: {goal: [0.157, -0.44], cap_factor: 1.5}\n", "platform.yaml");
+  const TrialMetrics m = run_trial(scene(), config).metrics;
+  EXPECT_FALSE(m.success);
+  EXPECT_TRUE(m.platform_contact);
+  EXPECT_FALSE(m.failure.empty());
+}
+
+TEST(Trial, CliWritesTheFilesAndRejectsABadOverride) {
+  testing::TempDir dir;
+  const auto ok = testing::run_limbmpc("trial --set 'protocol.goal=[0.25,-0.05]' --set protocol.hold_time=1 --out '" +
+                                       (dir / "small").string() + "'");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  for (const char* f : {"steps.csv", "summary.json", "timing.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "small" / f)) << f;
+  EXPECT_NE(ok.out.find("\"success\": true"), std::string::npos);
+  const auto bad = testing::run_limbmpc("trial --set protocol.gaol=[0.3,0] --out '" + (dir / "x").string() + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("protocol.gaol: unknown key"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--set"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x"));  // nothing written for a bad config
+}
+
+}  // namespace
+}  // namespace limbmpc::experiment
