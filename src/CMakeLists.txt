@@ -32,10 +32,12 @@ limbmpc_library(limbmpc_sim
 target_compile_definitions(limbmpc_sim PRIVATE LIMBMPC_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
 limbmpc_library(limbmpc_experiment
-  SOURCES experiment/config.cpp experiment/world_setup.cpp experiment/trial.cpp experiment/metrics.cpp
+  SOURCES experiment/config.cpp experiment/world_setup.cpp experiment/trial.cpp experiment/metrics.cpp experiment/config_dump.cpp experiment/sweep.cpp
+          experiment/runner.cpp experiment/report.cpp
           experiment/trial_output.cpp
   DEPS limbmpc_limb limbmpc_common limbmpc_sim limbmpc_mpc)
 
-add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp cli/cmd_qp.cpp cli/qp_file.cpp cli/cmd_render.cpp cli/cmd_trial.cpp)
-target_link_libraries(limbmpc PRIVATE limbmpc_experiment limbmpc_qp CLI11::CLI11 limbmpc_warnings)
+add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp cli/cmd_qp.cpp cli/qp_file.cpp cli/cmd_render.cpp cli/cmd_trial.cpp cli/cmd_run.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(limbmpc PRIVATE Threads::Threads limbmpc_experiment limbmpc_qp CLI11::CLI11 limbmpc_warnings)
 set_target_properties(limbmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

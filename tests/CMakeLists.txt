@@ -42,6 +42,11 @@ limbmpc_test(test_trial
   DEPS limbmpc_experiment)
 add_dependencies(test_trial limbmpc)
 
+limbmpc_test(test_sweep
+  SOURCES experiment/test_sweep.cpp
+  DEPS limbmpc_experiment)
+add_dependencies(test_sweep limbmpc)
+
 limbmpc_test(test_config
   SOURCES experiment/test_config.cpp
   DEPS limbmpc_experiment)

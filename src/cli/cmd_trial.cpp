@@ -23,7 +23,11 @@ int run_trial_command(const TrialOptions& opt) {
                                                        : experiment::load_config(opt.config, opt.set);
   const sim::Scene scene = sim::Scene::load(experiment::scene_path(config));
   const experiment::TrialResult result = experiment::run_trial(scene, config);
-  experiment::write_trial(opt.out, result, std::filesystem::path(opt.out).filename().string());
+  experiment::TrialMeta meta;
+  meta.id = std::filesystem::path(opt.out).filename().string();
+  meta.goal[0] = config.protocol.goal[0];
+  meta.goal[1] = config.protocol.goal[1];
+  experiment::write_trial(opt.out, result, meta);
   std::ifstream summary(std::filesystem::path(opt.out) / "summary.json");
   std::cout << summary.rdbuf();
   return result.metrics.success ? kExitOk : kExitFailure;

@@ -22,5 +22,7 @@ Command add_model_command(CLI::App& app);
 Command add_qp_command(CLI::App& app);
 Command add_render_command(CLI::App& app);
 Command add_trial_command(CLI::App& app);
+Command add_run_command(CLI::App& app);
+Command add_report_command(CLI::App& app);
 
 }  // namespace limbmpc::cli

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
       add_qp_command(app),
       add_render_command(app),
       add_trial_command(app),
+      add_run_command(app),
+      add_report_command(app),
   };
 
   try {

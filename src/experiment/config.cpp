@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "common/yaml_reader.hpp"
+#include "experiment/config_dump.hpp"
 #include "sim/scene.hpp"
 
 namespace limbmpc::experiment {
@@ -90,7 +91,9 @@ void read_scene(Reader r, SceneConfig& scene, const std::string& config_file) {
   r.read("model", scene.model);
   if (!scene.model.empty() && !std::filesystem::path(scene.model).is_absolute()) {
     // Relative to the config file, so that a config and its model travel together.
-    scene.model = (std::filesystem::path(config_file).parent_path() / scene.model).lexically_normal().string();
+    scene.model = std::filesystem::absolute(std::filesystem::path(config_file).parent_path() / scene.model)
+                      .lexically_normal()
+                      .string();
   }
   if (!scene.model.empty() && !std::filesystem::exists(scene.model)) r.fail("model", "no such file: " + scene.model);
   r.read("timestep", scene.timestep, Range{1e-5, 0.01});
@@ -149,6 +152,14 @@ void read_metrics(Reader r, MetricsConfig& m) {
   r.done();
 }
 
+Config read_config(const YAML::Node& root, const std::string& name);
+
+}  // namespace
+
+Config read_config_node(const YAML::Node& root, const std::string& name) { return read_config(root, name); }
+
+namespace {
+
 Config read_config(const YAML::Node& root, const std::string& name) {
   Config config;
   Reader top(root, name);
@@ -156,6 +167,7 @@ Config read_config(const YAML::Node& root, const std::string& name) {
   read_controller(top.map("controller"), config.controller);
   read_protocol(top.map("protocol"), config.protocol);
   read_metrics(top.map("metrics"), config.metrics);
+  top.raw("sweep");  // expanded by experiment/sweep, not part of one trial's config
   read_leg(top.map("leg"), config.leg);
   read_paddles(top, config.leg, config.paddles);
   read_model(top.map("model"), config.model);
@@ -193,6 +205,21 @@ std::string scene_path(const Config& config) {
   return config.scene.model.empty() ? sim::default_scene_path() : config.scene.model;
 }
 
+YAML::Node without_positions(const YAML::Node& n) {
+  if (n.IsScalar()) return YAML::Node(n.Scalar());
+  if (n.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : n) out.push_back(without_positions(item));
+    return out;
+  }
+  if (n.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (const auto& kv : n) out[kv.first.Scalar()] = without_positions(kv.second);
+    return out;
+  }
+  return YAML::Node();
+}
+
 void apply_override(YAML::Node& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -204,8 +231,9 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   } catch (const YAML::ParserException& e) {
     throw yaml::ConfigError("--set " + path + ": the value is not valid YAML: " + e.msg);
   }
-  // Re-create the value without positions, so that errors say "--set".
-  const YAML::Node fresh = YAML::Load(YAML::Dump(value));
+  // Rebuild the value through the API: such nodes carry no position, so
+  // errors about them say "--set".
+  const YAML::Node fresh = without_positions(value);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   // Walk "a.b[2].c", creating maps on the way; a list must exist already.
   YAML::Node node = root;
@@ -227,9 +255,19 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     }
   }
   if (parts.empty()) throw yaml::ConfigError("--set " + assignment + ": empty key");
+  // A list the file does not spell out is taken from the built-in defaults,
+  // so that paddles[1].stiffness=500 works on an empty config.
+  static const YAML::Node defaults = YAML::Load(dump_config(Config{}));
+  YAML::Node fallback = defaults;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const bool last = i + 1 == parts.size();
     const auto& [key, index] = parts[i];
+    if (index < 0 && !last && parts[i + 1].second >= 0 && node.IsMap() && !node[key] && fallback.IsMap() &&
+        fallback[key])
+      node[key] = without_positions(fallback[key]);
+    if (fallback.IsDefined() && !fallback.IsNull())
+      fallback.reset(index >= 0 ? (fallback.IsSequence() && index < static_cast<int>(fallback.size()) ? fallback[index] : YAML::Node())
+                                : (fallback.IsMap() && fallback[key] ? fallback[key] : YAML::Node()));
     if (index >= 0) {
       if (!node.IsSequence() || index >= static_cast<int>(node.size()))
         throw yaml::ConfigError("--set " + path + ": index [" + std::to_string(index) +

@@ -87,6 +87,9 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
 Config parse_config(const std::string& text, const std::string& name,
                     const std::vector<std::string>& overrides = {});
 
+// Reads a YAML tree (already loaded, overrides applied); `name` labels errors.
+Config read_config_node(const YAML::Node& root, const std::string& name);
+
 // Applies one override to a YAML tree; throws yaml::ConfigError if malformed.
 void apply_override(YAML::Node& root, const std::string& assignment);
 

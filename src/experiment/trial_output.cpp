@@ -63,12 +63,21 @@ void write_steps_csv(const std::filesystem::path& path, const TrialResult& trial
   write_file_atomically(path, s.str());
 }
 
-void write_summary_json(const std::filesystem::path& path, const TrialResult& trial, const std::string& id) {
+void write_summary_json(const std::filesystem::path& path, const TrialResult& trial, const TrialMeta& meta) {
   const TrialMetrics& m = trial.metrics;
   std::ostringstream s;
   json::Writer w(s);
   w.begin_object();
-  w.key("id").value(id);
+  w.key("index").value(meta.index);
+  w.key("id").value(meta.id);
+  w.key("group").value(meta.group);
+  w.key("goal").value(std::vector<double>{meta.goal[0], meta.goal[1]});
+  w.key("variations").begin_object();
+  for (const auto& [set, option] : meta.variations) w.key(set).value(option);
+  w.end_object();
+  w.key("config_hash").value(meta.config_hash);
+  w.key("crashed").value(meta.crashed);
+  w.key("error").value(meta.error);
   w.key("success").value(m.success);
   w.key("failure").value(m.failure);
   w.key("allowed_time").value(m.allowed_time);
@@ -109,11 +118,11 @@ void write_timing_csv(const std::filesystem::path& path, const TrialResult& tria
   write_file_atomically(path, s.str());
 }
 
-void write_trial(const std::filesystem::path& dir, const TrialResult& trial, const std::string& id) {
+void write_trial(const std::filesystem::path& dir, const TrialResult& trial, const TrialMeta& meta) {
   std::filesystem::create_directories(dir);
   write_steps_csv(dir / "steps.csv", trial);
   write_timing_csv(dir / "timing.csv", trial);
-  write_summary_json(dir / "summary.json", trial, id);  // last: its presence means complete
+  write_summary_json(dir / "summary.json", trial, meta);  // last: its presence means complete
 }
 
 }  // namespace limbmpc::experiment

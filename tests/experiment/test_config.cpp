@@ -104,3 +104,47 @@ TEST(Config, MissingFileIsAConfigError) {
 
 }  // namespace
 }  // namespace limbmpc::experiment
+
+#include "experiment/config_dump.hpp"
+
+namespace limbmpc::experiment {
+namespace {
+
+TEST(ConfigDump, RoundTripsEveryKey) {
+  const Config c = parse_config(
+      "controller: {rate_hz: 2.5, weights: {alpha: 1e9}, solver: nlopt, soft_mode: false}\n"
+      "protocol: {goal: [0.4, 0.1], hold_time: 2}\n"
+      "paddles:\n  - {link: thigh, distance: 0.25, stiffness: 500, damping: 424}\n"
+      "  - {link: shank, distance: 0.15, stiffness: 2000, damping: 849}\n"
+      "model: {mass_scale: 0.85}\n",
+      "c.yaml");
+  const std::string once = dump_config(c);
+  const std::string twice = dump_config(parse_config(once, "dump.yaml"));
+  EXPECT_EQ(once, twice);
+  EXPECT_NE(once.find("solver: nlopt"), std::string::npos);
+  EXPECT_NE(once.find("mass_scale: 0.85"), std::string::npos);
+  EXPECT_EQ(hash_text(once), hash_text(twice));
+  EXPECT_NE(hash_text(once), hash_text(dump_config(Config{})));
+}
+
+TEST(ConfigOverrides, SetChangesAnyKeyWithTheSameValidation) {
+  const Config c = parse_config("", "<defaults>", {"protocol.goal=[0.5,0.1]", "model.mass_scale=1.15"});
+  EXPECT_DOUBLE_EQ(c.protocol.goal[0], 0.5);
+  EXPECT_DOUBLE_EQ(c.model.mass_scale, 1.15);
+  try {
+    parse_config("", "<defaults>", {"model.mass_scale=-1"});
+    FAIL();
+  } catch (const yaml::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set: model.mass_scale: must be > 0"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_config("", "<defaults>", {"nonsense"}), yaml::ConfigError);
+  EXPECT_THROW(parse_config("", "<defaults>", {"paddles[3].stiffness=5"}), yaml::ConfigError);
+  // A list the file does not have comes from the defaults.
+  const Config k = parse_config("", "<defaults>", {"paddles[1].stiffness=500"});
+  EXPECT_DOUBLE_EQ(k.paddles[1].stiffness, 500.0);
+  EXPECT_DOUBLE_EQ(k.paddles[0].stiffness, 1000.0);
+  EXPECT_DOUBLE_EQ(k.paddles[1].distance, 0.198);
+}
+
+}  // namespace
+}  // namespace limbmpc::experiment

@@ -55,8 +55,10 @@ TEST(Trial, SmokeGoal1MeetsThePapersThresholds) {
 
   // Same config, same binary: byte-identical files.
   testing::TempDir a, b;
-  write_trial(a.path(), r, "goal1");
-  write_trial(b.path(), run_trial(scene(), config), "goal1");
+  TrialMeta meta;
+  meta.id = "goal1";
+  write_trial(a.path(), r, meta);
+  write_trial(b.path(), run_trial(scene(), config), meta);
   EXPECT_EQ(testing::read_text(a / "steps.csv"), testing::read_text(b / "steps.csv"));
   EXPECT_EQ(testing::read_text(a / "summary.json"), testing::read_text(b / "summary.json"));
 }

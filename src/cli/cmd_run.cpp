@@ -1,0 +1,62 @@
+// limbmpc run: a sweep from YAML; limbmpc report: tables from run folders.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "experiment/report.hpp"
+#include "experiment/runner.hpp"
+
+namespace limbmpc::cli {
+namespace {
+
+void parse_shard(const std::string& text, experiment::RunOptions& o) {
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument(text);
+    o.shard_index = std::stoi(text.substr(0, slash));
+    o.shard_count = std::stoi(text.substr(slash + 1));
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard takes K/N, e.g. 0/4");
+  }
+  if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count)
+    throw std::invalid_argument("--shard K/N needs 0 <= K < N");
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto opt = std::make_shared<experiment::RunOptions>();
+  auto shard = std::make_shared<std::string>();
+  CLI::App* sub = app.add_subcommand("run", "Run a sweep of trials from a YAML config (parallel, resumable, shardable)");
+  sub->add_option("config", opt->config, "Sweep config (YAML)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--set", opt->overrides, "Override a config key (key=value, YAML value)");
+  sub->add_option("--jobs", opt->jobs, "Parallel trials (default: every core)")->check(CLI::Range(1, 4096));
+  sub->add_option("--shard", *shard, "Run only trials with index % N == K (K/N, 0-based)");
+  sub->add_flag("--resume", opt->resume, "Keep finished trials whose config is unchanged; run the rest");
+  sub->add_flag("--allow-changed", opt->allow_changed, "With --resume: accept a changed config (changed trials rerun)");
+  sub->add_flag("--dry-run", opt->dry_run, "List the expanded trials and exit");
+  sub->add_flag("--fail-fast", opt->fail_fast, "Stop starting trials after the first failure or crash");
+  sub->add_option("--out", opt->out, "Run folder (default: runs/<config name>)");
+  sub->footer("Exit status: 0 every trial ran (failed trials are results), 1 a trial crashed or --fail-fast stopped, 2 bad input.");
+  return {sub, [opt, shard] {
+            if (!shard->empty()) parse_shard(*shard, *opt);
+            if (opt->out.empty()) opt->out = "runs/" + std::filesystem::path(opt->config).stem().string();
+            return experiment::run_sweep(*opt);
+          }};
+}
+
+Command add_report_command(CLI::App& app) {
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* sub = app.add_subcommand("report", "Rebuild summary.csv and the tables from run (or shard) folders");
+  sub->add_option("dirs", *dirs, "Run folders (each with trials/)")->required()->check(CLI::ExistingDirectory);
+  sub->add_option("--out", *out, "Where to write (default: the first folder)");
+  return {sub, [dirs, out] {
+            std::vector<std::filesystem::path> paths(dirs->begin(), dirs->end());
+            const auto r = experiment::write_report(paths, out->empty() ? paths.front() : std::filesystem::path(*out));
+            std::cerr << "limbmpc report: " << r.trials << " trials, " << r.successes << " succeeded, " << r.crashed << " crashed\n";
+            return kExitOk;
+          }};
+}
+
+}  // namespace limbmpc::cli

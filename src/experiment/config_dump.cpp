@@ -1,0 +1,80 @@
+#include "experiment/config_dump.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "common/json_writer.hpp"
+
+namespace limbmpc::experiment {
+namespace {
+
+std::string n(double v) {
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  return json::number(v);
+}
+std::string pair(double a, double b) { return "[" + n(a) + ", " + n(b) + "]"; }
+
+}  // namespace
+
+std::string dump_config(const Config& c) {
+  std::ostringstream s;
+  s << "scene:\n"
+    << "  model: " << json::quote(c.scene.model) << "\n"
+    << "  timestep: " << n(c.scene.timestep) << "\n"
+    << "  paddle_hinge_damping: " << n(c.scene.paddle_hinge_damping) << "\n";
+  const mpc::MpcParams& m = c.controller.mpc;
+  s << "controller:\n"
+    << "  rate_hz: " << n(c.controller.rate_hz) << "\n"
+    << "  weights: {alpha: " << n(m.weights.alpha) << ", beta: " << n(m.weights.beta) << ", gamma: " << n(m.weights.gamma) << "}\n"
+    << "  limits:\n"
+    << "    hip: " << pair(m.limits.joint[0].first, m.limits.joint[0].second) << "\n"
+    << "    knee: " << pair(m.limits.joint[1].first, m.limits.joint[1].second) << "\n"
+    << "    step: " << n(m.limits.step) << "\n"
+    << "    mu: " << n(m.limits.mu) << "\n"
+    << "    f_break: " << n(m.limits.f_break) << "\n"
+    << "    f_discomfort: " << n(m.limits.f_discomfort) << "\n"
+    << "  solver: " << qp::to_string(m.backend) << "\n"
+    << "  soft_mode: " << (m.soft_mode ? "true" : "false") << "\n"
+    << "  geometric_stiffness: " << (m.geometric_stiffness ? "true" : "false") << "\n"
+    << "  infeasible_streak: " << c.controller.infeasible_streak << "\n";
+  const ProtocolConfig& p = c.protocol;
+  s << "protocol:\n"
+    << "  start: " << pair(p.start[0], p.start[1]) << "\n"
+    << "  goal: " << pair(p.goal[0], p.goal[1]) << "\n"
+    << "  q_step: " << n(p.trajectory.q_step) << "\n"
+    << "  q_thresh: " << n(p.trajectory.q_thresh) << "\n"
+    << "  q_thresh_goal: " << n(p.trajectory.q_thresh_goal) << "\n"
+    << "  hold_time: " << n(p.hold_time) << "\n"
+    << "  settle_time: " << n(p.settle_time) << "\n"
+    << "  speed: " << n(p.speed) << "\n"
+    << "  cap_factor: " << n(p.cap_factor) << "\n";
+  s << "metrics:\n"
+    << "  max_slip: " << n(c.metrics.max_slip) << "\n"
+    << "  lost_contact_time: " << n(c.metrics.lost_contact_time) << "\n";
+  s << "leg:\n  gravity: " << n(c.leg.gravity) << "\n  links:\n";
+  for (const auto& l : c.leg.links)
+    s << "    - {name: " << json::quote(l.name) << ", length: " << n(l.length) << ", mass: " << n(l.mass)
+      << ", radius: " << n(l.radius) << ", com_fraction: " << n(l.com_fraction) << "}\n";
+  s << "paddles:\n";
+  for (const auto& pd : c.paddles)
+    s << "  - {link: " << json::quote(pd.link) << ", distance: " << n(pd.distance) << ", stiffness: " << n(pd.stiffness)
+      << ", damping: " << n(pd.damping) << "}\n";
+  s << "model:\n"
+    << "  gravity_form: " << limb::to_string(c.model.gravity_form) << "\n"
+    << "  mass_scale: " << n(c.model.mass_scale) << "\n"
+    << "  length_scale: " << n(c.model.length_scale) << "\n";
+  return s.str();
+}
+
+std::string hash_text(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char ch : text) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace limbmpc::experiment

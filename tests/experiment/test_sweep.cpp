@@ -1,0 +1,203 @@
+// Sweeps: expansion, validation, parallel determinism, resume after a kill,
+// shards merged by `limbmpc report`, crashes recorded as results.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "common/yaml_reader.hpp"
+#include "experiment/sweep.hpp"
+#include "support/run_command.hpp"
+
+namespace limbmpc::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::read_text;
+using testing::run_limbmpc;
+using testing::TempDir;
+using testing::write_text;
+
+// Short trials: small goals, 1 s holds.
+const char* kSweep = R"(protocol: {hold_time: 1.0, settle_time: 0.5, cap_factor: 4}
+sweep:
+  goals:
+    - {name: a, q: [0.26, -0.04]}
+    - [0.24, -0.16]
+  variations:
+    - name: k
+      options:
+        - {name: k1000}
+        - name: k2000
+          set: {"paddles[0].stiffness": 2000, "paddles[1].stiffness": 2000}
+    - name: mass
+      options:
+        - {name: m100}
+        - {name: m115, set: {model.mass_scale: 1.15}}
+  group_by: k
+)";
+
+TEST(Sweep, ExpandsIntoStableReadableIds) {
+  const Sweep s = expand_sweep_text(kSweep, "s.yaml", {});
+  ASSERT_EQ(s.trials.size(), 8u);
+  EXPECT_EQ(s.trials[0].id, "a-k1000-m100");
+  EXPECT_EQ(s.trials[1].id, "a-k1000-m115");
+  EXPECT_EQ(s.trials[2].id, "a-k2000-m100");
+  EXPECT_EQ(s.trials[4].id, "t0.24_s-0.16-k1000-m100");
+  EXPECT_EQ(s.trials[2].group, "k2000");
+  EXPECT_DOUBLE_EQ(s.trials[3].config.paddles[1].stiffness, 2000.0);
+  EXPECT_DOUBLE_EQ(s.trials[3].config.model.mass_scale, 1.15);
+  EXPECT_DOUBLE_EQ(s.trials[4].config.protocol.goal[1], -0.16);
+  // Same text, same ids and hashes; any change of a trial's config changes its hash.
+  const Sweep again = expand_sweep_text(kSweep, "s.yaml", {});
+  for (std::size_t i = 0; i < s.trials.size(); ++i) EXPECT_EQ(s.trials[i].hash, again.trials[i].hash);
+  EXPECT_EQ(s.hash, again.hash);
+  const Sweep changed = expand_sweep_text(kSweep, "s.yaml", {"metrics.max_slip=0.02"});
+  EXPECT_NE(changed.trials[0].hash, s.trials[0].hash);
+  EXPECT_NE(changed.hash, s.hash);
+}
+
+TEST(Sweep, GoalGridKeepsOnlyGoalsThatDoNotHyperextend) {
+  const Sweep s = expand_sweep_text("sweep: {goal_grid: {thigh: [0.157, 0.314], shank: [-0.4, 0.0, 0.3]}}\n", "g.yaml", {});
+  // shank - thigh <= -0.01: (0.157: -0.4, 0.0), (0.314: -0.4, 0.0, 0.3).
+  ASSERT_EQ(s.trials.size(), 5u);
+  for (const auto& t : s.trials) EXPECT_LE(t.goal_shank - t.goal_thigh, -0.01);
+  EXPECT_EQ(s.trials[0].group, s.trials[0].goal_name);  // group_by defaults to goal
+}
+
+TEST(Sweep, BrokenSweepsNameFileLineAndKey) {
+  struct Case {
+    const char* text;
+    const char* expected;
+  } cases[] = {
+      {"sweep: {goalz: []}\n", "b.yaml:1:9: sweep.goalz: unknown key"},
+      {"sweep:\n  goals: [[0.3]]\n", "sweep.goals[0]: expected 2 numbers"},
+      {"sweep:\n  variations:\n    - name: k\n      options: [{name: a}, {name: a}]\n", "'a' is used twice"},
+      {"sweep: {group_by: colour}\n", "sweep.group_by: must be goal, none, or the name of a variation set"},
+      {"sweep:\n  variations:\n    - name: k\n      options:\n        - {name: x, set: {model.mass_scale: -2}}\n",
+       "model.mass_scale: must be > 0 (got -2) (in sweep trial"},
+      {"sweep:\n  goals: [[0.3, 0.1], [0.3, 0.1]]\n", "occurs twice"},
+      {"sweep:\n  variations:\n    - name: k\n      options: []\n", "needs at least one option"},
+  };
+  for (const Case& c : cases) {
+    try {
+      expand_sweep_text(c.text, "b.yaml", {});
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const yaml::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << "expected: " << c.expected << "\ngot: " << e.what();
+    }
+  }
+}
+
+TEST(Run, BadConfigWritesNothingAndExitsTwo) {
+  TempDir dir;
+  write_text(dir / "bad.yaml", "sweep: {goals: [[0.3, 0.1]], colour: red}\n");
+  const auto r = run_limbmpc("run '" + (dir / "bad.yaml").string() + "' --out '" + (dir / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("sweep.colour: unknown key"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(Run, JobsOneAndTwoGiveByteIdenticalFilesAndShardsMergeToTheSame) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kSweep);
+  const std::string cfg = "'" + (dir / "s.yaml").string() + "'";
+  ASSERT_EQ(run_limbmpc("run " + cfg + " --jobs 1 --out '" + (dir / "one").string() + "'").exit_code, 0);
+  ASSERT_EQ(run_limbmpc("run " + cfg + " --jobs 2 --out '" + (dir / "two").string() + "'").exit_code, 0);
+  for (const char* f : {"summary.csv", "table.csv", "table.md"})
+    EXPECT_EQ(read_text(dir / "one" / f), read_text(dir / "two" / f)) << f;
+  for (const auto& e : fs::directory_iterator(dir / "one" / "trials")) {
+    const std::string id = e.path().filename().string();
+    EXPECT_EQ(read_text(e.path() / "steps.csv"), read_text(dir / "two" / "trials" / id / "steps.csv")) << id;
+    EXPECT_EQ(read_text(e.path() / "summary.json"), read_text(dir / "two" / "trials" / id / "summary.json")) << id;
+  }
+  // Three shards, merged.
+  for (int k = 0; k < 3; ++k)
+    ASSERT_EQ(run_limbmpc("run " + cfg + " --jobs 1 --shard " + std::to_string(k) + "/3 --out '" +
+                          (dir / ("shard" + std::to_string(k))).string() + "'")
+                  .exit_code,
+              0);
+  const auto merged = run_limbmpc("report '" + (dir / "shard0").string() + "' '" + (dir / "shard1").string() + "' '" +
+                                  (dir / "shard2").string() + "' --out '" + (dir / "merged").string() + "'");
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  for (const char* f : {"summary.csv", "table.csv", "table.md"})
+    EXPECT_EQ(read_text(dir / "one" / f), read_text(dir / "merged" / f)) << f;
+  // Resuming an unchanged, finished run reruns nothing; a changed config is refused.
+  const auto resumed = run_limbmpc("run " + cfg + " --resume --out '" + (dir / "one").string() + "'");
+  EXPECT_EQ(resumed.exit_code, 0);
+  EXPECT_NE(resumed.err.find("kept"), std::string::npos);
+  EXPECT_EQ(read_text(dir / "one" / "summary.csv"), read_text(dir / "two" / "summary.csv"));
+  const auto changed = run_limbmpc("run " + cfg + " --resume --set metrics.max_slip=0.02 --out '" + (dir / "one").string() + "'");
+  EXPECT_EQ(changed.exit_code, 2);
+  EXPECT_NE(changed.err.find("config changed"), std::string::npos) << changed.err;
+  const auto again = run_limbmpc("run " + cfg + " --out '" + (dir / "one").string() + "'");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("--resume"), std::string::npos);
+}
+
+TEST(Run, KilledSweepLeavesWholeTrialsAndResumesToTheSameSummary) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kSweep);
+  const std::string out = (dir / "killed").string();
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 2);
+    execl(LIMBMPC_BINARY, LIMBMPC_BINARY, "run", (dir / "s.yaml").c_str(), "--jobs", "1", "--out", out.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill -9 once at least one trial is complete but before the end.
+  for (int waited = 0; waited < 600; ++waited) {
+    int done = 0;
+    if (fs::exists(out + "/trials"))
+      for (const auto& e : fs::directory_iterator(out + "/trials")) done += fs::exists(e.path() / "summary.json");
+    if (done >= 2) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
+  int whole = 0;
+  for (const auto& e : fs::directory_iterator(out + "/trials")) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".partial") != std::string::npos) continue;  // an interrupted trial: removed on resume
+    EXPECT_TRUE(fs::exists(e.path() / "summary.json")) << name << " is not whole";
+    ++whole;
+  }
+  EXPECT_GE(whole, 2);
+  EXPECT_LT(whole, 8);
+  const auto resumed = run_limbmpc("run '" + (dir / "s.yaml").string() + "' --jobs 2 --resume --out '" + out + "'");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  ASSERT_EQ(run_limbmpc("run '" + (dir / "s.yaml").string() + "' --jobs 2 --out '" + (dir / "clean").string() + "'").exit_code, 0);
+  EXPECT_EQ(read_text(dir / "killed" / "summary.csv"), read_text(dir / "clean" / "summary.csv"));
+  for (const auto& e : fs::directory_iterator(out + "/trials"))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos);
+}
+
+TEST(Run, ACrashingTrialIsRecordedAndTheSweepGoesOn) {
+  TempDir dir;
+  // Paddles listed shank first: a valid config, but the MuJoCo world (one
+  // paddle per link, thigh first) throws when the trial builds it.
+  write_text(dir / "c.yaml", std::string(kSweep).substr(0, std::string(kSweep).find("sweep:")) +
+                                 "sweep:\n  variations:\n    - name: pose\n      options:\n        - {name: ok}\n"
+                                 "        - {name: folded, set: {paddles: [{link: shank, distance: 0.198}, "
+                                 "{link: thigh, distance: 0.2}]}}\n");
+  const auto r = run_limbmpc("run '" + (dir / "c.yaml").string() + "' --out '" + (dir / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  const std::string summary = read_text(dir / "out" / "summary.csv");
+  EXPECT_NE(summary.find("folded,true,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("ok,false,"), std::string::npos) << summary;
+  EXPECT_NE(r.err.find("1 crashed"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace limbmpc::experiment
