@@ -55,3 +55,12 @@ limbmpc_test(test_cli
   SOURCES cli/test_cli_model.cpp cli/test_cli_qp.cpp cli/test_cli_render.cpp
   DEPS limbmpc_experiment)
 add_dependencies(test_cli limbmpc)
+
+# A real single-node Slurm cluster runs a sweep as a job array (skips where it cannot).
+add_test(NAME SlurmCluster.JobArrayEqualsOneProcess
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_cluster.sh $<TARGET_FILE:limbmpc> ${CMAKE_SOURCE_DIR})
+set_tests_properties(SlurmCluster.JobArrayEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The CI smoke sweep through `limbmpc run`.
+add_test(NAME SmokeSweep.RunsThroughLimbmpcRun
+         COMMAND bash -c "rm -rf smoke_run && '$<TARGET_FILE:limbmpc>' run '${CMAKE_SOURCE_DIR}/configs/smoke_sweep.yaml' --out smoke_run && test -f smoke_run/table.md && test $(wc -l < smoke_run/summary.csv) -eq 5")

@@ -9,6 +9,8 @@ LIMBMPC_BUILD_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libpng-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri   # off-screen rendering
 )
+# The Slurm integration test and the GNU Parallel recipe.
+LIMBMPC_TEST_PACKAGES=(slurmctld slurmd slurm-client munge parallel)
 # Plots of the paper reproduction.
 LIMBMPC_PLOT_PACKAGES=(python3 python3-matplotlib python3-numpy)
 
