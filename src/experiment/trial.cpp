@@ -83,12 +83,12 @@ class TrialRunner {
     double phase_start = elapsed();
     if (!movement(controller, Phase::lift, start, goal, move_cap, out, true)) return finish(out);
     m.reached_goal = true;
-    m.time_to_goal = elapsed() - phase_start;
+    m.time_to_goal = on_grid(elapsed() - phase_start);
     if (!hold(controller, Phase::hold_goal, goal, hold_cap, out)) return finish(out);
     phase_start = elapsed();
     if (!movement(controller, Phase::lower, goal, start, move_cap, out, true)) return finish(out);
     m.returned = true;
-    m.time_to_start = elapsed() - phase_start;
+    m.time_to_start = on_grid(elapsed() - phase_start);
     if (!hold(controller, Phase::hold_start, start, hold_cap, out)) return finish(out);
     return finish(out);
   }
@@ -98,6 +98,10 @@ class TrialRunner {
   // so that recorded times read 0.334, not 0.33399999999996.
   double on_grid(double t) const {
     const double dt = world_.model()->opt.timestep;
+    const double per_second = std::round(1.0 / dt);
+    // Steps / (steps per second) rounds to the nearest double of the decimal
+    // time (28.333), where steps * dt does not (28.333000000000002).
+    if (std::abs(per_second * dt - 1.0) < 1e-12) return std::round(t / dt) / per_second;
     return std::round(t / dt) * dt;
   }
   double elapsed() const { return on_grid(world_.time() - time_zero_); }

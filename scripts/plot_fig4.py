@@ -1,0 +1,47 @@
+#!/usr/bin/env python3
+"""The goal map of the Fig. 4 study (like the paper's Fig. 4): shank goal on x,
+thigh goal on y; success o, failure x; the hyperextension line; Goals 1 and 2
+boxed. Usage: plot_fig4.py results/paper/fig4.csv out.png"""
+import csv
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(src, dst):
+    rows = list(csv.DictReader(open(src, newline="")))
+    fig, ax = plt.subplots(figsize=(6.4, 4.8), dpi=120)
+    ok = [r for r in rows if r["success"] == "true"]
+    bad = [r for r in rows if r["success"] != "true"]
+    ax.scatter([float(r["goal_shank"]) for r in ok], [float(r["goal_thigh"]) for r in ok], marker="o",
+               facecolors="none", edgecolors="tab:blue", s=70, label=f"success ({len(ok)})")
+    ax.scatter([float(r["goal_shank"]) for r in bad], [float(r["goal_thigh"]) for r in bad], marker="x",
+               color="tab:red", s=70, label=f"failure ({len(bad)})")
+    for r in bad:
+        why = "platform" if r["platform_contact"] == "true" else r["failure"].split(" (")[0]
+        ax.annotate(why, (float(r["goal_shank"]), float(r["goal_thigh"])), textcoords="offset points", xytext=(6, -10),
+                    fontsize=6, color="tab:red")
+    for name, label in (("goal1", "1"), ("goal2", "2")):
+        for r in rows:
+            if r["id"] == name:
+                x, y = float(r["goal_shank"]), float(r["goal_thigh"])
+                ax.add_patch(plt.Rectangle((x - 0.035, y - 0.035), 0.07, 0.07, fill=False, color="black"))
+                ax.annotate(label, (x, y), textcoords="offset points", xytext=(-14, 8), fontsize=9)
+    thighs = [float(r["goal_thigh"]) for r in rows]
+    lo, hi = min(thighs) - 0.1, max(thighs) + 0.1
+    ax.plot([lo - 0.01, hi - 0.01], [lo, hi], color="tab:red", lw=1.2, label="knee hyperextension (shank − thigh = −0.01)")
+    ax.set_xlabel("shank goal angle (rad from horizontal)")
+    ax.set_ylabel("thigh goal angle (rad from horizontal)")
+    ax.set_title("limbmpc: 25 goal configurations (paper Fig. 4)")
+    ax.set_ylim(lo, hi)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(dst)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])

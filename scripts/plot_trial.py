@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""One trial's time series from its steps.csv: angles against time with the
+active waypoints, paddle forces against time, slip against time.
+Usage: plot_trial.py TRIAL_DIR out.png"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(trial, dst):
+    rows = list(csv.DictReader(open(os.path.join(trial, "steps.csv"), newline="")))
+    summary = json.load(open(os.path.join(trial, "summary.json")))
+    t = [float(r["time"]) for r in rows]
+    col = lambda k: [float(r[k]) for r in rows]  # noqa: E731
+    fig, axes = plt.subplots(3, 1, figsize=(7.5, 8.0), dpi=110, sharex=True)
+    ax = axes[0]
+    ax.plot(t, col("q_thigh"), label="thigh", color="tab:blue")
+    ax.plot(t, col("q_shank"), label="shank", color="tab:orange")
+    ax.plot(t, col("qdes_thigh"), ls="--", lw=0.8, color="tab:blue", label="active waypoint (thigh)")
+    ax.plot(t, col("qdes_shank"), ls="--", lw=0.8, color="tab:orange", label="active waypoint (shank)")
+    ax.set_ylabel("angle from horizontal (rad)")
+    ax.legend(fontsize=7, ncol=2)
+    ax.set_title(f"{summary['id']}: success {summary['success']}, R² {summary['mean_r2']:.4f}, "
+                 f"max force {summary['max_force']:.1f} N")
+    # Phase boundaries.
+    for a in axes:
+        last = None
+        for r in rows:
+            if r["phase"] != last:
+                a.axvline(float(r["time"]), color="grey", lw=0.5, alpha=0.6)
+                if a is axes[0]:
+                    a.annotate(r["phase"], (float(r["time"]), a.get_ylim()[0]), fontsize=6, color="grey",
+                               xytext=(2, 2), textcoords="offset points")
+                last = r["phase"]
+    ax = axes[1]
+    for name, color in (("thigh", "tab:blue"), ("shank", "tab:orange")):
+        fx, fz = col(f"f_{name}_x"), col(f"f_{name}_z")
+        ax.plot(t, [(a * a + b * b) ** 0.5 for a, b in zip(fx, fz)], color=color, label=f"|f| {name} paddle")
+        ax.plot(t, col(f"fn_{name}"), color=color, ls=":", lw=0.9, label=f"normal {name}")
+    ax.axhline(150, color="tab:red", lw=0.8, label="f_discomfort")
+    ax.axhline(5, color="tab:red", lw=0.8, ls="--", label="f_break")
+    ax.set_ylabel("paddle force on the leg (N)")
+    ax.legend(fontsize=7, ncol=3)
+    ax = axes[2]
+    for name, color in (("thigh", "tab:blue"), ("shank", "tab:orange")):
+        ax.plot(t, [100 * v for v in col(f"slip_{name}")], color=color, label=f"slip {name} (paddle along link)")
+        ax.plot(t, [100 * v for v in col(f"contact_shift_{name}")], color=color, ls=":", lw=0.9,
+                label=f"contact-point shift {name}")
+    ax.axhline(1.5, color="tab:red", lw=0.8, label="1.5 cm limit")
+    ax.set_ylabel("cm")
+    ax.set_xlabel("time (s)")
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(dst)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])

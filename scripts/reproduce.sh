@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The paper reproduction: installs what is missing, builds, runs the 25-goal
+# study (Fig. 4) and the 18-trial study (Table I) with every core, and writes
+# results/paper/: the two run folders, table1.csv, table1.md, fig4.csv, the
+# plots and one rendered frame per goal pose (Fig. 5).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+source scripts/lib/packages.sh
+
+limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
+limbmpc_build build
+
+# Debian's interpreter: python3-matplotlib installs for /usr/bin/python3, which
+# need not be the python3 first on PATH.
+py=/usr/bin/python3
+out=results/paper
+mkdir -p "$out"
+rm -rf "$out/fig4" "$out/table1"
+start=$(date +%s)
+build/limbmpc run configs/paper_fig4.yaml --out "$out/fig4"
+build/limbmpc run configs/paper_table1.yaml --out "$out/table1"
+end=$(date +%s)
+
+"$py" scripts/paper_tables.py "$out"
+"$py" scripts/plot_fig4.py "$out/fig4.csv" "$out/fig4.png"
+for goal in goal1 goal2; do
+  "$py" scripts/plot_trial.py "$out/table1/trials/$goal-k1000" "$out/${goal}_nominal.png"
+done
+build/limbmpc render --q 0.628,0.385 --out "$out/goal1_pose.png"
+build/limbmpc render --q 0.471,-0.443 --out "$out/goal2_pose.png"
+# Wall time apart from the tables: it depends on the machine.
+echo "studies: $((end - start)) s wall on $(nproc) cores ($(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))" \
+  > "$out/wall_time.txt"
+cat "$out/table1.md"
+cat "$out/wall_time.txt"
