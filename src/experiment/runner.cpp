@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -118,6 +120,16 @@ int run_sweep(const RunOptions& o) {
   write_provenance("running");
 
   const sim::Scene scene = sim::Scene::load(scene_path(sweep.trials.front().config));
+  // Longest trials first (by the allowed time T, which bounds each movement),
+  // so that the last worker does not finish long after the others. Only the
+  // order of work changes: every file is keyed by the trial's own index.
+  std::vector<const TrialSpec*> queue = mine;
+  auto expected = [](const TrialSpec* t) {
+    const auto& p = t->config.protocol;
+    return std::max(std::abs(p.goal[0] - p.start[0]), std::abs(p.goal[1] - p.start[1])) / p.speed;
+  };
+  std::stable_sort(queue.begin(), queue.end(),
+                   [&](const TrialSpec* a, const TrialSpec* b) { return expected(a) > expected(b); });
   std::vector<double> wall(sweep.trials.size(), -1.0);
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0}, failed{0}, crashed{0}, skipped{0};
@@ -145,8 +157,8 @@ int run_sweep(const RunOptions& o) {
     for (;;) {
       if (stop) return;
       const std::size_t k = next++;
-      if (k >= mine.size()) return;
-      const TrialSpec& t = *mine[k];
+      if (k >= queue.size()) return;
+      const TrialSpec& t = *queue[k];
       const fs::path final_dir = trials_dir / t.id;
       if (fs::exists(final_dir / "summary.json") && stored_hash(final_dir / "summary.json") == t.hash) {
         ++skipped;
