@@ -38,7 +38,7 @@ def main(src, dst):
     ax.set_title("limbmpc: 25 goal configurations (paper Fig. 4)")
     ax.set_ylim(lo, hi)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(dst)
 
