@@ -1,6 +1,7 @@
 // The NLopt cross-check backend and the elastic (soft) mode.
 #include <random>
 
+#include "qp/classic_problems.hpp"
 #include "qp/nlopt_solver.hpp"
 #include "qp/qp_test_support.hpp"
 #include "qp/soft_constraints.hpp"
@@ -41,15 +42,7 @@ TEST(NloptBackend, AgreesWithTheActiveSetSolverOnMpcShapedQps) {
 }
 
 TEST(NloptBackend, SolvesTheClassicProblems) {
-  Problem p;  // HS35
-  p.H.resize(3, 3);
-  p.H << 4, 2, 2, 2, 4, 0, 2, 0, 2;
-  p.g = Eigen::Vector3d(-8, -6, -4);
-  p.A = Eigen::RowVector3d(1, 1, 2);
-  p.l = Eigen::VectorXd::Constant(1, -kInf);
-  p.u = Eigen::VectorXd::Constant(1, 3.0);
-  p.lb = Eigen::Vector3d::Zero();
-  p.ub = Eigen::Vector3d::Constant(kInf);
+  const Problem p = hs35();
   Result r;
   NloptSolver().solve(p, r, nullptr);
   ASSERT_EQ(r.status, Status::optimal) << r.message;

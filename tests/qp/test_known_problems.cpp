@@ -1,4 +1,5 @@
 // Classic small QPs with published optima (Hock & Schittkowski; Maros & Meszaros).
+#include "qp/classic_problems.hpp"
 #include "qp/qp_test_support.hpp"
 
 namespace limbmpc::qp {
@@ -22,17 +23,7 @@ TEST(KnownProblems, HS21) {
 }
 
 TEST(KnownProblems, HS35) {
-  // min 9 - 8x1 - 6x2 - 4x3 + 2x1^2 + 2x2^2 + x3^2 + 2x1x2 + 2x1x3
-  // s.t. x1 + x2 + 2x3 <= 3, x >= 0.  Optimum (4/3, 7/9, 4/9), f = 1/9.
-  Problem p;
-  p.H.resize(3, 3);
-  p.H << 4, 2, 2, 2, 4, 0, 2, 0, 2;
-  p.g = Eigen::Vector3d(-8, -6, -4);
-  p.A = Eigen::RowVector3d(1, 1, 2);
-  p.l = Eigen::VectorXd::Constant(1, -kInf);
-  p.u = Eigen::VectorXd::Constant(1, 3.0);
-  p.lb = Eigen::Vector3d::Zero();
-  p.ub = Eigen::Vector3d::Constant(kInf);
+  const Problem p = hs35();
   const Result r = ActiveSetSolver().solve(p);
   ASSERT_TRUE(satisfies_kkt(p, r));
   EXPECT_NEAR(r.x[0], 4.0 / 3.0, 1e-12);
