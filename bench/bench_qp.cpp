@@ -1,13 +1,16 @@
-// QP benchmark: the same MPC-shaped QPs solved by the active-set solver
-// (cold, and warm from the previous MPC step's active set) and by NLopt's
-// SLSQP, with per-solve median and p99 times and the worst error against the
-// exact long-double reference.
+// QP benchmark: the same Fig. 2 QPs solved by the active-set solver (cold,
+// and warm from the previous MPC step's active set) and by NLopt's SLSQP,
+// with per-solve median and p99 times and the worst error against the exact
+// long-double reference.
 //
-//   build/bench/bench_qp [--sequences N] [--steps L] [--repeats R] [--seed S]
+//   build/bench/bench_qp [--recorded] [--sequences N] [--steps L] [--repeats R] [--seed S]
 //
-// Problems: N sequences of L consecutive Fig. 2 QPs with the paper's weights
-// (alpha 5e9, beta 500, gamma 1), each step drifting the leg state as one MPC
-// step would. Each solve is repeated R times and timed as a batch.
+// --recorded (the default set since the MPC exists): the QPs the MPC really
+// assembled in MuJoCo trials of Goal 1 and Goal 2 at 500, 1000 and 2000 N/m,
+// each trial one sequence in the order they were solved.
+// --synthetic: N sequences of L Fig. 2 QPs with the paper's weights, each
+// step drifting the leg state as one MPC step would.
+// Each solve is repeated R times and timed as a batch.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +22,7 @@
 #include "qp/nlopt_solver.hpp"
 #include "support/qp_generators.hpp"
 #include "support/reference_qp.hpp"
+#include "experiment/trial.hpp"
 
 namespace {
 
@@ -67,21 +71,45 @@ void print(const char* name, const Series& s) {
 
 int main(int argc, char** argv) {
   int sequences = 200, steps = 20, repeats = 200, seed = 1;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  bool recorded = true;
+  for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
-    const int value = std::atoi(argv[i + 1]);
+    if (flag == "--recorded" || flag == "--synthetic") {
+      recorded = flag == "--recorded";
+      continue;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "%s needs a value\n", argv[i]);
+      return 2;
+    }
+    const int value = std::atoi(argv[++i]);
     if (flag == "--sequences") sequences = value;
     else if (flag == "--steps") steps = value;
     else if (flag == "--repeats") repeats = value;
     else if (flag == "--seed") seed = value;
     else {
-      std::fprintf(stderr, "unknown option %s\n", argv[i]);
+      std::fprintf(stderr, "unknown option %s\n", flag.c_str());
       return 2;
     }
   }
   std::mt19937 rng(seed);
   std::vector<std::vector<qp::Problem>> problems;
-  for (int s = 0; s < sequences; ++s) {
+  std::string source;
+  if (recorded) {
+    const sim::Scene scene = sim::Scene::load(sim::default_scene_path());
+    for (const char* goal : {"[0.628,0.385]", "[0.471,-0.443]"})
+      for (const char* k : {"500", "1000", "2000"}) {
+        const std::string sk = k;
+        const experiment::Config config = experiment::parse_config(
+            "", "<bench>",
+            {std::string("protocol.goal=") + goal, "paddles[0].stiffness=" + sk, "paddles[1].stiffness=" + sk});
+        std::vector<qp::Problem> sequence;
+        experiment::run_trial(scene, config, &sequence);
+        problems.push_back(std::move(sequence));
+      }
+    source = "recorded from 6 MuJoCo trials (Goals 1 and 2 at 500, 1000, 2000 N/m)";
+  }
+  for (int s = 0; !recorded && s < sequences; ++s) {
     testing::MpcState state = testing::random_mpc_state(rng, true);
     std::vector<qp::Problem> sequence;
     for (int k = 0; k < steps; ++k) {
@@ -114,8 +142,11 @@ int main(int argc, char** argv) {
       record(slsqp, result, ref);
     }
   }
-  std::printf("%d MPC-shaped QPs (%d sequences x %d steps, n = 4, paper weights), %d repeats per solve\n",
-              sequences * steps, sequences, steps, repeats);
+  std::size_t total = 0;
+  for (const auto& sq : problems) total += sq.size();
+  if (!recorded)
+    source = std::to_string(sequences) + " synthetic sequences x " + std::to_string(steps) + " steps";
+  std::printf("%zu Fig. 2 QPs (n = 4, paper weights), %s, %d repeats per solve\n", total, source.c_str(), repeats);
   std::printf("%-22s %10s %10s %8s %10s %10s %12s\n", "solver", "median_us", "p99_us", "optimal",
               "infeasible", "disagreed", "worst_err_x");
   print("active_set cold", cold);

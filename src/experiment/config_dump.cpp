@@ -12,7 +12,14 @@ std::string n(double v) {
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
   return json::number(v);
 }
-std::string pair(double a, double b) { return "[" + n(a) + ", " + n(b) + "]"; }
+std::string pair(double a, double b) {
+  std::string out = "[";  // appends: GCC 12 warns falsely (-Wrestrict) on "[" + std::string
+  out += n(a);
+  out += ", ";
+  out += n(b);
+  out += ']';
+  return out;
+}
 
 }  // namespace
 

@@ -28,7 +28,11 @@ struct Goal {
 };
 
 std::string goal_label(double thigh, double shank) {
-  return "t" + json::number(thigh) + "_s" + json::number(shank);
+  std::string out = "t";  // appends: GCC 12 warns falsely (-Wrestrict) on "t" + std::string
+  out += json::number(thigh);
+  out += "_s";
+  out += json::number(shank);
+  return out;
 }
 
 bool valid_id_part(const std::string& s) {

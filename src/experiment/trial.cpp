@@ -33,9 +33,11 @@ limb::JointVector joints(const std::vector<double>& v) {
 std::string active_set_text(const qp::ActiveSet& active, int rows) {
   std::string s;
   for (const auto& a : active) {
+    // Appends, not "r" + std::string: GCC 12 warns falsely (-Wrestrict) on the latter.
     if (!s.empty()) s += ' ';
-    s += (a.index < rows ? "r" + std::to_string(a.index) : "b" + std::to_string(a.index - rows)) +
-         (a.upper ? ":u" : ":l");
+    s += a.index < rows ? 'r' : 'b';
+    s += std::to_string(a.index < rows ? a.index : a.index - rows);
+    s += a.upper ? ":u" : ":l";
   }
   return s;
 }
@@ -50,8 +52,9 @@ bool finite(const sim::Measurement& r) {
 // Runs the MPC loop for one phase until `done` says so or the phase's cap.
 class TrialRunner {
  public:
-  TrialRunner(const sim::Scene& scene, const Config& config)
-      : config_(config), world_(scene, world_config(config)), period_(1.0 / config.controller.rate_hz) {}
+  TrialRunner(const sim::Scene& scene, const Config& config, std::vector<qp::Problem>* qp_record)
+      : config_(config), world_(scene, world_config(config)), period_(1.0 / config.controller.rate_hz),
+        qp_record_(qp_record) {}
 
   TrialResult run() {
     TrialResult out;
@@ -78,6 +81,7 @@ class TrialRunner {
     next_mpc_ = time_zero_;
 
     mpc::MpcController controller(controller_limb(config_), config_.controller.mpc);
+    controller.record_problems(qp_record_);
     const double move_cap = config_.protocol.cap_factor * std::max(m.allowed_time, period_);
     const double hold_cap = config_.protocol.cap_factor * std::max(config_.protocol.hold_time, period_);
     double phase_start = elapsed();
@@ -240,12 +244,13 @@ class TrialRunner {
   mpc::MpcStep step_;
   int streak_ = 0;
   double no_contact_since_[2] = {-1.0, -1.0};
+  std::vector<qp::Problem>* qp_record_ = nullptr;
 };
 
 }  // namespace
 
-TrialResult run_trial(const sim::Scene& scene, const Config& config) {
-  TrialRunner runner(scene, config);
+TrialResult run_trial(const sim::Scene& scene, const Config& config, std::vector<qp::Problem>* qp_record) {
+  TrialRunner runner(scene, config, qp_record);
   return runner.run();
 }
 

@@ -70,6 +70,8 @@ struct TrialResult {
 
 // Runs a trial. Never throws for a trial that fails: that is a result with a
 // reason. Throws only for a config that cannot describe a trial.
-TrialResult run_trial(const sim::Scene& scene, const Config& config);
+// `qp_record`, if given, receives every QP the trial's MPC assembled, in order.
+TrialResult run_trial(const sim::Scene& scene, const Config& config,
+                      std::vector<qp::Problem>* qp_record = nullptr);
 
 }  // namespace limbmpc::experiment

@@ -42,6 +42,7 @@ void MpcController::step(const MeasuredState& state, const limb::JointVector& dq
   const RowLayout layout =
       assemble_fig2_qp(model_, lin, QpInputs{state.q, state.force, dq_des}, params_.weights, params_.limits, problem_);
 
+  if (record_ != nullptr) record_->push_back(problem_);
   solver_->solve(problem_, result_, have_warm_ ? &warm_ : nullptr);
   out.status = result_.status;
   out.iterations = result_.iterations;

@@ -59,6 +59,9 @@ class MpcController {
   const MpcParams& params() const { return params_; }
   // The last QP assembled (for recording and benchmarks).
   const qp::Problem& last_problem() const { return problem_; }
+  // When set, every QP assembled is appended here (benchmarks record real
+  // trials' QPs this way). Allocates; leave unset in production runs.
+  void record_problems(std::vector<qp::Problem>* sink) { record_ = sink; }
 
  private:
   limb::LimbModel model_;
@@ -70,6 +73,7 @@ class MpcController {
   qp::Result result_;
   qp::ActiveSet warm_;
   bool have_warm_ = false;
+  std::vector<qp::Problem>* record_ = nullptr;
 };
 
 }  // namespace limbmpc::mpc

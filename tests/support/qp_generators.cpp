@@ -68,14 +68,13 @@ MpcState random_mpc_state(std::mt19937& rng, bool paper_weights) {
   s.q.resize(2);
   s.q[0] = uniform(rng, 0.0, 1.6);
   s.q[1] = s.q[0] + uniform(rng, -1.7, -0.02);
-  // Paddles push along the inward normal: solve J'(-N lambda) = g for the
-  // normal magnitudes, then perturb within (mostly) the friction cone.
-  const limb::ContactJacobian jac = truth.contact_jacobian(s.q);
+  // Paddles push along the inward normal (the normal-only holding force),
+  // then perturb within (mostly) the friction cone.
   const limb::ContactVector normals = truth.contact_normals(s.q);
   const limb::ContactVector tangents = truth.contact_tangents(s.q);
-  Eigen::Matrix2d push;
-  for (int i = 0; i < 2; ++i) push.col(i) = -jac.middleRows(2 * i, 2).transpose() * normals.segment<2>(2 * i);
-  const Eigen::Vector2d lambda = push.partialPivLu().solve(Eigen::Vector2d(truth.gravity(s.q)));
+  const limb::ContactVector hold = limb::normal_holding_force(truth, s.q);
+  double lambda[2];
+  for (int i = 0; i < 2; ++i) lambda[i] = -normals.segment<2>(2 * i).dot(hold.segment<2>(2 * i));
   s.force.resize(4);
   for (int i = 0; i < 2; ++i) {
     const double normal = lambda[i] + uniform(rng, -5, 5);
