@@ -1,5 +1,5 @@
 limbmpc_version: 0.1.0
-git_commit: 9b752d3871b6a8eaaab0be79060e195053c2a6d5
+git_commit: e557d27c606bd030618daaf23e42d92ea8754903
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
@@ -8,5 +8,5 @@ threads: 2
 shard: 0/1
 sweep_hash: b438bf03b7926748
 trials: 18
-started: 2026-12-13T20:55:25Z
-ended: 2026-12-13T20:55:48Z
+started: 2026-12-13T21:10:08Z
+ended: 2026-12-13T21:10:31Z
