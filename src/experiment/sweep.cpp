@@ -59,6 +59,8 @@ std::vector<Goal> read_goals(Reader& sweep) {
         if (q.size() != 2) item.fail("q", "is required: [thigh, shank]");
         if (!g.name.empty() && !valid_id_part(g.name)) item.fail("name", "use letters, digits, _ . - + only");
       } else {
+        // A bare [thigh, shank]: read it through a one-key mapping so that the
+        // strict reader checks it and names it sweep.goals[i] with its line.
         YAML::Node holder;
         holder[key] = list[i];
         Reader tmp(holder, sweep.file(), sweep.path());
