@@ -1,5 +1,7 @@
 #include "experiment/config.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "common/yaml_reader.hpp"
@@ -200,6 +202,10 @@ limb::LimbParams limb_from(const Config& config, double mass_scale, double lengt
 }
 
 }  // namespace
+
+double allowed_time(const ProtocolConfig& p) {
+  return std::max(std::abs(p.goal[0] - p.start[0]), std::abs(p.goal[1] - p.start[1])) / p.speed;
+}
 
 std::string scene_path(const Config& config) {
   return config.scene.model.empty() ? sim::default_scene_path() : config.scene.model;

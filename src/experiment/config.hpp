@@ -61,6 +61,9 @@ struct ProtocolConfig {
   double cap_factor = 3.0;     // a phase not finished after cap_factor x its allowed time ends the trial
 };
 
+// T = max|goal - start| / speed: the time a movement is allowed (Sec. IV-E).
+double allowed_time(const ProtocolConfig& protocol);
+
 // Success criteria (Sec. IV-E).
 struct MetricsConfig {
   double max_slip = 0.015;     // m

@@ -124,12 +124,9 @@ int run_sweep(const RunOptions& o) {
   // so that the last worker does not finish long after the others. Only the
   // order of work changes: every file is keyed by the trial's own index.
   std::vector<const TrialSpec*> queue = mine;
-  auto expected = [](const TrialSpec* t) {
-    const auto& p = t->config.protocol;
-    return std::max(std::abs(p.goal[0] - p.start[0]), std::abs(p.goal[1] - p.start[1])) / p.speed;
-  };
-  std::stable_sort(queue.begin(), queue.end(),
-                   [&](const TrialSpec* a, const TrialSpec* b) { return expected(a) > expected(b); });
+  std::stable_sort(queue.begin(), queue.end(), [](const TrialSpec* a, const TrialSpec* b) {
+    return allowed_time(a->config.protocol) > allowed_time(b->config.protocol);
+  });
   std::vector<double> wall(sweep.trials.size(), -1.0);
   std::atomic<std::size_t> next{0};
   std::atomic<int> done{0}, failed{0}, crashed{0}, skipped{0};

@@ -60,7 +60,7 @@ class TrialRunner {
     TrialResult out;
     TrialMetrics& m = out.metrics;
     const limb::JointVector start = joints(config_.protocol.start), goal = joints(config_.protocol.goal);
-    m.allowed_time = (goal - start).lpNorm<Eigen::Infinity>() / config_.protocol.speed;
+    m.allowed_time = allowed_time(config_.protocol);
 
     world_.set_leg_pose(start[0], start[1]);
     const sim::Placement placement = world_.place_paddles();
