@@ -44,6 +44,9 @@ std::map<std::string, Entry>& registry() {
       {"velocity_mpc",
        {"the paper's MPC aiming at the pose extrapolated from the last step's motion (controller.velocity_gain)",
         make_velocity_mpc}},
+      {"tracking_mpc",
+       {"velocity_mpc damping only the leg's motion relative to its moving target (controller.velocity_gain)",
+        make_tracking_mpc}},
   };
   return entries;
 }

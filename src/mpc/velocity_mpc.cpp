@@ -5,48 +5,47 @@
 namespace limbmpc::mpc {
 namespace {
 
+// The paper's MPC, inside, asked for an aim that anticipates the motion.
 class VelocityMpc final : public LimbController {
  public:
-  explicit VelocityMpc(const ControllerContext& context)
-      : mpc_(context.model, context.mpc), gain_(context.mpc.velocity_gain) {
-    mpc_.record_problems(context.qp_record);
-  }
+  VelocityMpc(const ControllerContext& context, bool relative)
+      : mpc_(make_paper_mpc(context)), gain_(context.mpc.velocity_gain), relative_(relative) {}
 
-  const std::vector<std::string>& diagnostic_names() const override {
-    static const std::vector<std::string> names = {"qp_status", "iterations", "relaxed", "active"};
-    return names;
-  }
+  const std::vector<std::string>& diagnostic_names() const override { return mpc_->diagnostic_names(); }
 
   void step(const MeasuredState& state, const limb::JointVector& dq_des, ControlStep& out) override {
+    // The motion to anticipate: the leg's since the last step or, relative,
+    // its motion away from the target (the target itself moving along the
+    // waypoints is motion the leg should make, not damp).
+    const limb::JointVector target = state.q + dq_des;
     limb::JointVector aim = dq_des;
-    if (have_previous_) aim -= gain_ * (state.q - previous_);
-    previous_ = state.q;
+    if (have_previous_) {
+      limb::JointVector motion = state.q - previous_q_;
+      if (relative_) motion -= target - previous_target_;
+      aim -= gain_ * motion;
+    }
+    previous_q_ = state.q;
+    previous_target_ = target;
     have_previous_ = true;
-    mpc_.step(state, aim, step_);
-    out.dx_eq = step_.dx_eq;
-    out.kind = step_.kind;
-    out.reason = step_.message;
-    out.q_predicted = step_.q_predicted;
-    out.f_predicted = step_.f_predicted;
-    out.diagnostics.resize(4);
-    out.diagnostics[0] = std::string(qp::to_string(step_.status));
-    out.diagnostics[1] = static_cast<long long>(step_.iterations);
-    out.diagnostics[2] = static_cast<long long>(step_.relaxed.size());
-    out.diagnostics[3] = active_set_text(step_.active, mpc_.last_problem().rows());
+    mpc_->step(state, aim, out);
   }
 
  private:
-  MpcController mpc_;
-  MpcStep step_;
+  std::unique_ptr<LimbController> mpc_;
   double gain_;
-  limb::JointVector previous_;
+  bool relative_;
+  limb::JointVector previous_q_, previous_target_;
   bool have_previous_ = false;
 };
 
 }  // namespace
 
 std::unique_ptr<LimbController> make_velocity_mpc(const ControllerContext& context) {
-  return std::make_unique<VelocityMpc>(context);
+  return std::make_unique<VelocityMpc>(context, false);
+}
+
+std::unique_ptr<LimbController> make_tracking_mpc(const ControllerContext& context) {
+  return std::make_unique<VelocityMpc>(context, true);
 }
 
 }  // namespace limbmpc::mpc

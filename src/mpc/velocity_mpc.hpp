@@ -17,4 +17,10 @@ namespace limbmpc::mpc {
 
 std::unique_ptr<LimbController> make_velocity_mpc(const ControllerContext& context);
 
+// The same, damping only the leg's motion relative to its target:
+//   dq_des' = dq_des - velocity_gain ((q - q_previous) - (target - target_previous)),
+// so that following the waypoints is not slowed; in a hold (target fixed)
+// it is velocity_mpc.
+std::unique_ptr<LimbController> make_tracking_mpc(const ControllerContext& context);
+
 }  // namespace limbmpc::mpc

@@ -19,7 +19,8 @@ MeasuredState holding_state(const limb::LimbModel& model, double thigh, double s
 
 TEST(Controllers, TheRegistryKnowsTheBuiltInsAndRefusesUnknownNames) {
   for (const char* name : {"paper_mpc", "paper_mpc_no_force_cost", "paper_mpc_no_friction_cone",
-                           "paper_mpc_no_normal_band", "paper_mpc_no_step_limit", "kinematic", "velocity_mpc"}) {
+                           "paper_mpc_no_normal_band", "paper_mpc_no_step_limit", "kinematic", "velocity_mpc",
+                           "tracking_mpc"}) {
     EXPECT_TRUE(has_controller(name)) << name;
     EXPECT_FALSE(controller_description(name).empty()) << name;
     EXPECT_NE(make_controller(name, paper_context()), nullptr) << name;
@@ -90,6 +91,51 @@ TEST(Controllers, TheKinematicBaselineMovesTheContactsAlongJdqWithinTheStepLimit
   c->step(state, dq, step);
   EXPECT_NEAR(step.dx_eq.lpNorm<Eigen::Infinity>(), 0.01, 1e-15);
   EXPECT_LT(std::get<double>(step.diagnostics[0]), 1.0);
+}
+
+// velocity_mpc asks the paper's QP for dq_des - k (q - q_prev); tracking_mpc
+// damps only the motion relative to the target, so a leg that follows a
+// moving target is not slowed, and in a hold the two are the same.
+TEST(Controllers, TrackingMpcDampsOnlyMotionRelativeToItsTarget) {
+  const limb::LimbModel model(limb::paper_leg());
+  const double k = MpcParams{}.velocity_gain;
+  // The linear cost term of the QP a controller builds at its second step.
+  auto second_qp = [&](const char* name, const MeasuredState& s1, const limb::JointVector& dq1,
+                       const MeasuredState& s2, const limb::JointVector& dq2) {
+    std::vector<qp::Problem> recorded;
+    ControllerContext context = paper_context();
+    context.qp_record = &recorded;
+    const std::unique_ptr<LimbController> c = make_controller(name, context);
+    ControlStep step;
+    c->step(s1, dq1, step);
+    c->step(s2, dq2, step);
+    EXPECT_EQ(recorded.size(), 2u) << name;
+    return recorded.back().g;
+  };
+  auto paper_qp = [&](const MeasuredState& s, const limb::JointVector& dq) {
+    std::vector<qp::Problem> recorded;
+    ControllerContext context = paper_context();
+    context.qp_record = &recorded;
+    ControlStep step;
+    make_controller("paper_mpc", context)->step(s, dq, step);
+    return recorded.back().g;
+  };
+  const MeasuredState s1 = holding_state(model, 0.30, 0.00);
+  const MeasuredState s2 = holding_state(model, 0.32, -0.01);
+  const limb::JointVector moved = s2.q - s1.q;
+  limb::JointVector dq1(2);
+  dq1 << 0.01, 0.005;
+  // The target moved exactly as the leg did: tracking asks for dq_des as it is.
+  const limb::JointVector dq_following = (s1.q + dq1 + moved) - s2.q;
+  EXPECT_LT((second_qp("tracking_mpc", s1, dq1, s2, dq_following) - paper_qp(s2, dq_following)).norm(), 1e-12);
+  const Eigen::VectorXd damped = paper_qp(s2, dq_following - k * moved);
+  EXPECT_LT((second_qp("velocity_mpc", s1, dq1, s2, dq_following) - damped).norm(), 1e-12);
+  EXPECT_GT((damped - paper_qp(s2, dq_following)).norm(), 1e-6);  // the damping is not nothing
+  // A hold: the target stays put, so both damp the whole motion alike.
+  const limb::JointVector dq_hold = (s1.q + dq1) - s2.q;
+  const Eigen::VectorXd hold_tracking = second_qp("tracking_mpc", s1, dq1, s2, dq_hold);
+  EXPECT_LT((hold_tracking - second_qp("velocity_mpc", s1, dq1, s2, dq_hold)).norm(), 1e-12);
+  EXPECT_LT((hold_tracking - paper_qp(s2, dq_hold - k * moved)).norm(), 1e-12);
 }
 
 }  // namespace
