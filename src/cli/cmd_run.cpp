@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "experiment/config.hpp"
 #include "experiment/report.hpp"
 #include "experiment/run_folder.hpp"
 #include "experiment/runner.hpp"
@@ -30,6 +31,9 @@ Command add_run_command(CLI::App& app) {
   auto shard = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand("run", "Run a sweep of trials from a YAML config (parallel, resumable, shardable)");
   sub->add_option("config", opt->config, "Sweep config (YAML)")->required()->check(CLI::ExistingFile);
+  auto with = std::make_shared<std::vector<std::string>>();
+  sub->add_option("--with", *with, "Lay a config file over CONFIG (before --set), e.g. --with configs/beyond_paper.yaml")
+      ->check(CLI::ExistingFile);
   sub->add_option("--set", opt->overrides, "Override a config key (key=value, YAML value)");
   sub->add_option("--jobs", opt->jobs, "Parallel trials (default: every core)")->check(CLI::Range(1, 4096));
   sub->add_option("--shard", *shard, "Run only trials with index % N == K (K/N, 0-based)");
@@ -39,8 +43,15 @@ Command add_run_command(CLI::App& app) {
   sub->add_flag("--fail-fast", opt->fail_fast, "Stop starting trials after the first failure or crash");
   sub->add_option("--out", opt->out, "Run folder (default: runs/<config name>)");
   sub->footer("Exit status: 0 every trial ran (failed trials are results), 1 a trial crashed or --fail-fast stopped, 2 bad input.");
-  return {sub, [opt, shard] {
+  return {sub, [opt, shard, with] {
             if (!shard->empty()) parse_shard(*shard, *opt);
+            std::vector<std::string> all;
+            for (const std::string& file : *with) {
+              const std::vector<std::string> o = experiment::overrides_from_file(file);
+              all.insert(all.end(), o.begin(), o.end());
+            }
+            all.insert(all.end(), opt->overrides.begin(), opt->overrides.end());
+            opt->overrides = std::move(all);
             if (opt->out.empty()) opt->out = "runs/" + std::filesystem::path(opt->config).stem().string();
             return experiment::run_sweep(*opt);
           }};

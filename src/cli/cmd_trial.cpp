@@ -23,6 +23,7 @@ namespace {
 
 struct TrialOptions {
   std::string config;
+  std::vector<std::string> with;  // config files laid over it, in order
   std::vector<std::string> set;
   std::string out;
   std::string video;
@@ -30,8 +31,14 @@ struct TrialOptions {
 };
 
 int run_trial_command(const TrialOptions& opt) {
-  const experiment::Config config = opt.config.empty() ? experiment::parse_config("", "<defaults>", opt.set)
-                                                       : experiment::load_config(opt.config, opt.set);
+  std::vector<std::string> overrides;
+  for (const std::string& file : opt.with) {
+    const std::vector<std::string> o = experiment::overrides_from_file(file);
+    overrides.insert(overrides.end(), o.begin(), o.end());
+  }
+  overrides.insert(overrides.end(), opt.set.begin(), opt.set.end());
+  const experiment::Config config = opt.config.empty() ? experiment::parse_config("", "<defaults>", overrides)
+                                                       : experiment::load_config(opt.config, overrides);
   if (!opt.video.empty()) {
     check_video_output(opt.video, opt.video_settings);
     sim::find_ffmpeg();
@@ -79,6 +86,8 @@ Command add_trial_command(CLI::App& app) {
   auto opt = std::make_shared<TrialOptions>();
   CLI::App* sub = app.add_subcommand("trial", "Run one lift-hold-lower trial and write its time series and metrics");
   sub->add_option("--config", opt->config, "YAML config (defaults: the paper's Goal 1, nominal settings)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--with", opt->with, "Lay a config file over --config (before --set), e.g. --with configs/beyond_paper.yaml")
       ->check(CLI::ExistingFile);
   sub->add_option("--set", opt->set, "Override a config key, e.g. --set protocol.goal=[0.471,-0.443]");
   sub->add_option("--out", opt->out, "Folder for trial.yaml, steps.csv, summary.json, timing.csv")->required();

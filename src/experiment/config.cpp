@@ -387,6 +387,31 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   }
 }
 
+namespace {
+
+void flatten(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& out) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) flatten(kv.second, prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar(), out);
+    return;
+  }
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  out.push_back(prefix + "=" + e.c_str());
+}
+
+}  // namespace
+
+std::vector<std::string> overrides_from_file(const std::string& path) {
+  const YAML::Node root = yaml::load_file(path);
+  if (root.IsMap() && root["sweep"])
+    throw yaml::ConfigError(yaml::location(root["sweep"], path) + ": sweep: a file laid over a config (--with) cannot "
+                            "have a sweep section");
+  read_config(root, path);  // its own errors, with its name and lines
+  std::vector<std::string> out;
+  if (root.IsMap()) flatten(root, "", out);
+  return out;
+}
+
 Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
   YAML::Node root = yaml::load_file(path);
   for (const auto& o : overrides) apply_override(root, o);

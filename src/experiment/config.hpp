@@ -117,6 +117,11 @@ Config read_config_node(const YAML::Node& root, const std::string& name);
 // Applies one override to a YAML tree; throws yaml::ConfigError if malformed.
 void apply_override(YAML::Node& root, const std::string& assignment);
 
+// A config file as overrides ("dotted.key=value", one per leaf; lists whole),
+// to lay it over another config (--with). The file is validated on its own
+// first, so its errors name it; a sweep section is refused.
+std::vector<std::string> overrides_from_file(const std::string& path);
+
 // The scene file to load (the built-in one when scene.model is empty).
 std::string scene_path(const Config& config);
 

@@ -146,5 +146,47 @@ TEST(ConfigOverrides, SetChangesAnyKeyWithTheSameValidation) {
   EXPECT_DOUBLE_EQ(k.paddles[1].distance, 0.198);
 }
 
+// --with: a config file's leaves laid over another config, before --set.
+TEST(ConfigOverrides, WithLaysAFilesKeysOverTheBaseAndItsErrorsNameIt) {
+  const std::vector<std::string> beyond = overrides_from_file(LIMBMPC_SOURCE_DIR "/configs/beyond_paper.yaml");
+  const Config c = parse_config("protocol: {goal: [0.5, 0.1]}\ncontroller: {rate_hz: 2.5}\n", "base.yaml", beyond);
+  EXPECT_EQ(c.controller.type, "tracking_mpc");
+  EXPECT_DOUBLE_EQ(c.controller.mpc.velocity_gain, 3.0);
+  EXPECT_EQ(c.protocol.path, "planned");
+  EXPECT_TRUE(c.protocol.skip_unreachable);
+  EXPECT_DOUBLE_EQ(c.protocol.goal[0], 0.5);         // the base's keys the file does not name stay
+  EXPECT_DOUBLE_EQ(c.controller.rate_hz, 2.5);
+  // Later overrides win, and lists are laid over whole.
+  std::vector<std::string> o = beyond;
+  o.push_back("controller.velocity_gain=5");
+  EXPECT_DOUBLE_EQ(parse_config("", "<defaults>", o).controller.mpc.velocity_gain, 5.0);
+
+  const fs::path dir = fs::temp_directory_path() / "limbmpc_with_test";
+  fs::create_directories(dir);
+  auto write = [&](const char* name, const char* text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const std::string lists = write("lists.yaml", "protocol:\n  goal: [0.3, -0.2]\nscene: {noslip_iterations: 2}\n");
+  const Config l = parse_config("", "<defaults>", overrides_from_file(lists));
+  EXPECT_DOUBLE_EQ(l.protocol.goal[1], -0.2);
+  EXPECT_EQ(l.scene.noslip_iterations, 2);
+  const std::string bad = write("bad.yaml", "controller:\n  type: tracking_mpc\n  velocity_gain: fast\n");
+  try {
+    overrides_from_file(bad);
+    FAIL();
+  } catch (const yaml::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:3:18: controller.velocity_gain"), std::string::npos) << e.what();
+  }
+  const std::string sweep = write("sweep.yaml", "sweep:\n  goals: [[0.3, 0.1]]\n");
+  try {
+    overrides_from_file(sweep);
+    FAIL();
+  } catch (const yaml::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("sweep.yaml:2:3: sweep"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace limbmpc::experiment
