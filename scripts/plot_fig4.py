@@ -14,23 +14,22 @@ import matplotlib.pyplot as plt  # noqa: E402
 from limbmpc_files import read_csv  # noqa: E402
 
 
-def main(src, dst, title="limbmpc: 25 goal configurations (paper Fig. 4)"):
-    rows = read_csv(src)
-    fig, ax = plt.subplots(figsize=(6.4, 4.8), dpi=120)
+def draw(ax, rows, title, size=70, annotate=True):
+    """One goal map on ax (also used by plot_goal_map.py)."""
     unreachable = [r for r in rows if r.get("reachable", "true") == "false"]
     rows_r = [r for r in rows if r.get("reachable", "true") != "false"]
     ok = [r for r in rows_r if r["success"] == "true" and r.get("held_goal", "true") == "true"]
     unheld = [r for r in rows_r if r["success"] == "true" and r.get("held_goal", "true") != "true"]
     bad = [r for r in rows_r if r["success"] != "true"]
     ax.scatter([float(r["goal_shank"]) for r in ok], [float(r["goal_thigh"]) for r in ok], marker="o",
-               color="tab:blue", s=70, label=f"success, goal held ({len(ok)})")
+               color="tab:blue", s=size, label=f"success, goal held ({len(ok)})")
     ax.scatter([float(r["goal_shank"]) for r in unheld], [float(r["goal_thigh"]) for r in unheld], marker="o",
-               facecolors="none", edgecolors="tab:blue", s=70, label=f"success, 5 s hold not completed ({len(unheld)})")
+               facecolors="none", edgecolors="tab:blue", s=size, label=f"success, 5 s hold not completed ({len(unheld)})")
     ax.scatter([float(r["goal_shank"]) for r in bad], [float(r["goal_thigh"]) for r in bad], marker="x",
-               color="tab:red", s=70, label=f"failure ({len(bad)})")
+               color="tab:red", s=size, label=f"failure ({len(bad)})")
     ax.scatter([float(r["goal_shank"]) for r in unreachable], [float(r["goal_thigh"]) for r in unreachable], marker="^",
-               color="grey", s=60, label=f"unreachable: goal pose in the platform ({len(unreachable)})")
-    for r in bad:
+               color="grey", s=size * 0.85, label=f"unreachable: goal pose in the platform ({len(unreachable)})")
+    for r in bad if annotate else []:
         why = "platform" if r["platform_contact"] == "true" else r["failure"].split(" (")[0]
         ax.annotate(why, (float(r["goal_shank"]), float(r["goal_thigh"])), textcoords="offset points", xytext=(6, -10),
                     fontsize=6, color="tab:red")
@@ -49,6 +48,11 @@ def main(src, dst, title="limbmpc: 25 goal configurations (paper Fig. 4)"):
     ax.set_ylim(lo, hi)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="lower right")
+
+
+def main(src, dst, title="limbmpc: 25 goal configurations (paper Fig. 4)"):
+    fig, ax = plt.subplots(figsize=(6.4, 4.8), dpi=120)
+    draw(ax, read_csv(src), title)
     fig.tight_layout()
     fig.savefig(dst)
 
