@@ -12,6 +12,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(LIMBMPC_BUILD_TESTS "Build the ctest suite" ON)
 option(LIMBMPC_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
 option(LIMBMPC_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; scripts/fuzz.sh)" OFF)
+option(LIMBMPC_SANITIZE "Build everything with ASan and UBSan (scripts/sanitize.sh)" OFF)
+
+if(LIMBMPC_SANITIZE)
+  # Our code and the header-only Eigen are instrumented; Debian's libraries
+  # are not. _GLIBCXX_ASSERTIONS adds libstdc++'s bounds checks on top.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 if(LIMBMPC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

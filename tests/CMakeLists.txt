@@ -1,5 +1,13 @@
 include(GoogleTest)
 
+# Seconds per test. Under the sanitizers (-O1, Eigen's asserts on) the
+# 10,000-QP tests run about 15 times slower, longer still on a loaded machine.
+if(LIMBMPC_SANITIZE)
+  set(LIMBMPC_TEST_TIMEOUT 3600)
+else()
+  set(LIMBMPC_TEST_TIMEOUT 600)
+endif()
+
 function(limbmpc_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -7,7 +15,7 @@ function(limbmpc_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     LIMBMPC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LIMBMPC_BINARY="$<TARGET_FILE:limbmpc>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${LIMBMPC_TEST_TIMEOUT})
 endfunction()
 
 # Shared by tests and benchmarks: an exact reference QP solver and problem generators.
@@ -20,10 +28,22 @@ limbmpc_test(test_qp
           qp/test_backends.cpp
   DEPS limbmpc_qp limbmpc_testsupport)
 
+# Tests that do not run under the sanitizers are registered as skipped
+# (exit 77) with the reason, so that a sanitizer run shows them.
+function(limbmpc_skipped_test name reason)
+  add_test(NAME ${name} COMMAND sh -c "echo 'SKIPPED under LIMBMPC_SANITIZE: ${reason}'; exit 77")
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
 # Its own binary: it interposes malloc to count allocations.
-limbmpc_test(test_no_allocation
-  SOURCES alloc/test_no_allocation.cpp support/allocation_counter.cpp
-  DEPS limbmpc_qp limbmpc_sim limbmpc_testsupport)
+if(LIMBMPC_SANITIZE)
+  limbmpc_skipped_test(NoAllocation.SkippedUnderSanitizers
+    "test_no_allocation replaces malloc, calloc and realloc, which ASan must own. Allocation-free solves are a property of the normal build")
+else()
+  limbmpc_test(test_no_allocation
+    SOURCES alloc/test_no_allocation.cpp support/allocation_counter.cpp
+    DEPS limbmpc_qp limbmpc_sim limbmpc_testsupport)
+endif()
 
 limbmpc_test(test_limb
   SOURCES limb/test_kinematics.cpp limb/test_gravity.cpp limb/test_linearisation.cpp
@@ -57,9 +77,14 @@ limbmpc_test(test_cli
 add_dependencies(test_cli limbmpc)
 
 # A real single-node Slurm cluster runs a sweep as a job array (skips where it cannot).
-add_test(NAME SlurmCluster.JobArrayEqualsOneProcess
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_cluster.sh $<TARGET_FILE:limbmpc> ${CMAKE_SOURCE_DIR})
-set_tests_properties(SlurmCluster.JobArrayEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+if(LIMBMPC_SANITIZE)
+  limbmpc_skipped_test(SlurmCluster.JobArrayEqualsOneProcess
+    "it reconfigures and starts system daemons (munge, slurmctld, slurmd) and runs limbmpc as Slurm jobs, whose sanitizer reports land in job logs it does not read. The sweep code it drives runs under the sanitizers in Run.* and SmokeSweep")
+else()
+  add_test(NAME SlurmCluster.JobArrayEqualsOneProcess
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_cluster.sh $<TARGET_FILE:limbmpc> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(SlurmCluster.JobArrayEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
 
 # The CI smoke sweep through `limbmpc run`.
 add_test(NAME SmokeSweep.RunsThroughLimbmpcRun
