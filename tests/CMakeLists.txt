@@ -1,5 +1,13 @@
 include(GoogleTest)
 
+# Seconds per test. Under the sanitizers (-O1, Eigen's asserts on) the
+# 10,000-QP tests run about 15 times slower, longer still on a loaded machine.
+if(LIMBMPC_SANITIZE)
+  set(LIMBMPC_TEST_TIMEOUT 3600)
+else()
+  set(LIMBMPC_TEST_TIMEOUT 600)
+endif()
+
 function(limbmpc_test name)
   cmake_parse_arguments(ARG "" "FIXTURE" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -8,9 +16,9 @@ function(limbmpc_test name)
   target_compile_definitions(${name} PRIVATE
     LIMBMPC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LIMBMPC_BINARY="$<TARGET_FILE:limbmpc>")
   if(ARG_FIXTURE)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED ${ARG_FIXTURE})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${LIMBMPC_TEST_TIMEOUT} FIXTURES_REQUIRED ${ARG_FIXTURE})
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${LIMBMPC_TEST_TIMEOUT})
   endif()
 endfunction()
 
@@ -24,10 +32,22 @@ limbmpc_test(test_qp
           qp/test_backends.cpp
   DEPS limbmpc_qp limbmpc_testsupport)
 
+# Tests that do not run under the sanitizers are registered as skipped
+# (exit 77) with the reason, so that a sanitizer run shows them.
+function(limbmpc_skipped_test name reason)
+  add_test(NAME ${name} COMMAND sh -c "echo 'SKIPPED under LIMBMPC_SANITIZE: ${reason}'; exit 77")
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
 # Its own binary: it interposes malloc to count allocations.
-limbmpc_test(test_no_allocation
-  SOURCES alloc/test_no_allocation.cpp support/allocation_counter.cpp
-  DEPS limbmpc_qp limbmpc_experiment limbmpc_testsupport)
+if(LIMBMPC_SANITIZE)
+  limbmpc_skipped_test(NoAllocation.SkippedUnderSanitizers
+    "test_no_allocation replaces malloc, calloc and realloc, which ASan must own. Allocation-free solves are a property of the normal build")
+else()
+  limbmpc_test(test_no_allocation
+    SOURCES alloc/test_no_allocation.cpp support/allocation_counter.cpp
+    DEPS limbmpc_qp limbmpc_experiment limbmpc_testsupport)
+endif()
 
 limbmpc_test(test_limb
   SOURCES limb/test_kinematics.cpp limb/test_gravity.cpp limb/test_linearisation.cpp limb/test_passive.cpp
@@ -63,7 +83,7 @@ limbmpc_test(test_config
 
 limbmpc_test(test_cli
   SOURCES cli/test_cli_model.cpp cli/test_cli_qp.cpp cli/test_cli_render.cpp cli/test_cli_hold.cpp cli/test_cli_scene.cpp
-  DEPS limbmpc_experiment)
+  DEPS limbmpc_experiment limbmpc_qpfile)
 add_dependencies(test_cli limbmpc)
 
 limbmpc_test(test_replay
@@ -95,9 +115,14 @@ add_test(NAME View.PlaysUnderXvfb
 set_tests_properties(View.PlaysUnderXvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 FIXTURES_REQUIRED video_trial)
 
 # A real single-node Slurm cluster runs a sweep as a job array (skips where it cannot).
-add_test(NAME SlurmCluster.JobArrayEqualsOneProcess
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_cluster.sh $<TARGET_FILE:limbmpc> ${CMAKE_SOURCE_DIR})
-set_tests_properties(SlurmCluster.JobArrayEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+if(LIMBMPC_SANITIZE)
+  limbmpc_skipped_test(SlurmCluster.JobArrayEqualsOneProcess
+    "it reconfigures and starts system daemons (munge, slurmctld, slurmd) and runs limbmpc as Slurm jobs, whose sanitizer reports land in job logs it does not read. The sweep code it drives runs under the sanitizers in Run.* and SmokeSweep")
+else()
+  add_test(NAME SlurmCluster.JobArrayEqualsOneProcess
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_cluster.sh $<TARGET_FILE:limbmpc> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(SlurmCluster.JobArrayEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
 
 # The CI smoke sweep through `limbmpc run`.
 add_test(NAME SmokeSweep.RunsThroughLimbmpcRun

@@ -20,7 +20,35 @@ bool is_infinity_word(const std::string& s) {
   return words.count(s) > 0;
 }
 
+std::string printable(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+    } else {
+      static constexpr char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    }
+  }
+  return out;
+}
+
+// yaml-cpp accepts any node as a key (as<std::string>() then throws
+// YAML::BadConversion); a config's keys are words.
+std::string key_text(const YAML::Node& key, const std::string& file, const std::string& path) {
+  if (key.IsScalar()) return key.Scalar();
+  if (key.IsNull()) return "null";  // as yaml-cpp spells it
+  throw ConfigError(location(key, file) + ": " + (path.empty() ? "<top>" : path) + ": a key must be a word, not a " +
+                    (key.IsSequence() ? "list" : "mapping"));
+}
+
 }  // namespace
+
+ConfigError::ConfigError(const std::string& message) : std::runtime_error(printable(message)) {}
 
 bool Range::contains(double v) const {
   if (std::isnan(v)) return false;
@@ -38,6 +66,18 @@ std::string Range::describe() const {
   if (lo) return std::string(min_open ? "> " : ">= ") + format_number(min);
   if (hi) return std::string(max_open ? "< " : "<= ") + format_number(max);
   return "a finite number";
+}
+
+std::optional<double> parse_number(const std::string& text) {
+  if (is_infinity_word(text)) return text[0] == '-' ? -INFINITY : INFINITY;
+  if (text == ".nan" || text == ".NaN" || text == ".NAN") return NAN;  // so that range checks can name it
+  const char* first = text.data();
+  const char* last = first + text.size();
+  if (first != last && *first == '+') ++first;
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec != std::errc() || ptr != last) return std::nullopt;
+  return v;
 }
 
 YAML::Node load_file(const std::string& path) {
@@ -78,7 +118,7 @@ Reader::Reader(YAML::Node node, std::string file, std::string path)
   // yaml-cpp keeps duplicate keys silently; a config with one is ambiguous.
   std::map<std::string, int> seen;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = key_text(kv.first, file_, path_);
     if (++seen[key] > 1)
       throw ConfigError(location(kv.first, file_) + ": " + key_path(key) + ": duplicate key");
   }
@@ -112,22 +152,11 @@ YAML::Node Reader::raw(const std::string& key) { return child(key); }
 double Reader::to_number(const YAML::Node& n, const std::string& key, const Range& range) const {
   if (!n.IsScalar()) fail_node(n, key, "expected a number");
   const std::string& text = n.Scalar();
-  double v = 0.0;
-  if (is_infinity_word(text)) {
-    v = text[0] == '-' ? -INFINITY : INFINITY;
-  } else if (text == ".nan" || text == ".NaN" || text == ".NAN") {
-    v = NAN;  // parsed so that the range check can name it
-  } else {
-    const char* first = text.data();
-    const char* last = first + text.size();
-    if (first != last && *first == '+') ++first;
-    const auto [ptr, ec] = std::from_chars(first, last, v);
-    if (ec != std::errc() || ptr != last)
-      fail_node(n, key, "expected a number, got '" + text + "'");
-  }
-  if (!range.contains(v))
+  const std::optional<double> v = parse_number(text);
+  if (!v) fail_node(n, key, "expected a number, got '" + text + "'");
+  if (!range.contains(*v))
     fail_node(n, key, "must be " + range.describe() + " (got " + text + ")");
-  return v;
+  return *v;
 }
 
 void Reader::read(const std::string& key, double& value, const Range& range) {
@@ -218,7 +247,7 @@ std::vector<Reader> Reader::list_of_maps(const std::string& key) {
 
 void Reader::done() const {
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = key_text(kv.first, file_, path_);
     if (used_.count(key) == 0)
       throw ConfigError(location(kv.first, file_) + ": " + key_path(key) + ": unknown key");
   }

@@ -19,9 +19,12 @@
 
 namespace limbmpc::yaml {
 
+// Control characters in the message (keys and values are quoted from the
+// input) are written as \xNN: a NUL would cut what() short, and an escape
+// sequence would reach the user's terminal.
 class ConfigError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ConfigError(const std::string& message);
 };
 
 // Closed or open numeric range for checks; the default accepts any finite number.
@@ -38,6 +41,12 @@ struct Range {
   bool contains(double v) const;
   std::string describe() const;
 };
+
+// A YAML scalar as a double: a decimal number (optionally with '+'), or one of
+// the YAML 1.2 spellings of infinity and NaN. nullopt for anything else,
+// including numbers outside the range of a double. Shared by the config and
+// QP readers so that both accept the same spellings.
+std::optional<double> parse_number(const std::string& text);
 
 // Loads a file; syntax errors become ConfigError with position.
 YAML::Node load_file(const std::string& path);

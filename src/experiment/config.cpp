@@ -1,9 +1,13 @@
 #include "experiment/config.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
+#include <tuple>
 
+#include "common/number_format.hpp"
 #include "common/yaml_reader.hpp"
 #include "mpc/limb_controller.hpp"
 #include "experiment/config_dump.hpp"
@@ -84,7 +88,7 @@ void read_paddles(Reader& top, const LegConfig& leg, std::vector<PaddleConfig>& 
 
 const std::vector<std::string> kPassiveNames = {"none", "riener_edrich", "andersen"};
 
-void read_model(Reader r, ModelConfig& model, const HumanConfig& human) {
+void read_model(Reader r, ModelConfig& model, const HumanConfig& human, const LegConfig& leg) {
   std::string form = limb::to_string(model.gravity_form);
   r.read_choice("gravity_form", form, {"paper_eq20", "energy_gradient"});
   model.gravity_form =
@@ -99,6 +103,18 @@ void read_model(Reader r, ModelConfig& model, const HumanConfig& human) {
   model.passive_moments = passive == "human" ? human.passive_moments : *limb::parse_passive_model(passive);
   model.passive_scale = human.passive_scale;
   r.read("passive_scale", model.passive_scale, Range{0.0, 10.0});
+  // The controller's leg is the world's scaled, and must be a leg too:
+  // mass_scale 1e308 passed the range check and overflowed to an infinite mass.
+  for (const auto& link : leg.links) {
+    for (const auto& [key, what, value, scale] :
+         {std::tuple{"mass_scale", "mass", link.mass, model.mass_scale},
+          std::tuple{"length_scale", "length", link.length, model.length_scale}}) {
+      const double scaled = value * scale;
+      if (!(std::isfinite(scaled) && scaled > 0.0))
+        r.fail(key, std::string("gives link '") + link.name + "' the " + what + " " +
+                        (std::isfinite(scaled) ? format_number(scaled) : "inf") + " (must be finite and > 0)");
+    }
+  }
   r.done();
 }
 
@@ -149,13 +165,24 @@ void read_human(Reader r, HumanConfig& human, const SceneConfig& scene) {
 
 void read_scene(Reader r, SceneConfig& scene, const std::string& config_file) {
   r.read("model", scene.model);
+  // A NUL would end the path early for the operating system (and MuJoCo).
+  if (scene.model.find('\0') != std::string::npos) r.fail("model", "the path contains a NUL character");
   if (!scene.model.empty() && !std::filesystem::path(scene.model).is_absolute()) {
     // Relative to the config file, so that a config and its model travel together.
-    scene.model = std::filesystem::absolute(std::filesystem::path(config_file).parent_path() / scene.model)
+    std::error_code ec;  // as below
+    scene.model = std::filesystem::absolute(std::filesystem::path(config_file).parent_path() / scene.model, ec)
                       .lexically_normal()
                       .string();
+    if (ec) r.fail("model", "cannot make the path absolute: " + ec.message());
   }
-  if (!scene.model.empty() && !std::filesystem::exists(scene.model)) r.fail("model", "no such file: " + scene.model);
+  if (!scene.model.empty()) {
+    // error_code overloads: the throwing ones leak filesystem_error, e.g.
+    // for a name longer than the system allows.
+    std::error_code ec;
+    const auto status = std::filesystem::status(scene.model, ec);
+    if (!std::filesystem::exists(status)) r.fail("model", "no such file: " + scene.model);
+    if (!std::filesystem::is_regular_file(status)) r.fail("model", "not a file: " + scene.model);
+  }
   r.read("timestep", scene.timestep, Range{1e-5, 0.01});
   r.read("paddle_hinge_damping", scene.paddle_hinge_damping, Range::non_negative());
   r.read("noslip_iterations", scene.noslip_iterations, -1, 1000);
@@ -261,8 +288,16 @@ Config read_config(const YAML::Node& root, const std::string& name) {
   read_human(top.map("human"), config.human, config.scene);
   read_leg(top.map("leg"), config.leg, config.human);
   read_paddles(top, config.leg, config.paddles);
-  read_model(top.map("model"), config.model, config.human);
+  read_model(top.map("model"), config.model, config.human, config.leg);
   top.done();
+  // Every check above should make these hold; if one is missing, the error
+  // still names the file rather than surfacing when a trial starts.
+  try {
+    world_limb(config);
+    controller_limb(config);
+  } catch (const std::invalid_argument& e) {
+    throw yaml::ConfigError(yaml::location(root, name) + ": <top>: the leg models are not valid: " + e.what());
+  }
   return config;
 }
 
@@ -314,10 +349,91 @@ YAML::Node without_positions(const YAML::Node& n) {
   }
   if (n.IsMap()) {
     YAML::Node out(YAML::NodeType::Map);
-    for (const auto& kv : n) out[kv.first.Scalar()] = without_positions(kv.second);
+    // Inserted as they come, so that the reader sees and rejects duplicate
+    // keys and keys that are not words, as it does in a file.
+    for (const auto& kv : n) out.force_insert(without_positions(kv.first), without_positions(kv.second));
     return out;
   }
   return YAML::Node();
+}
+
+namespace {
+
+// The n of "[n]" in an override's key: decimal digits only, as an int.
+int list_index(const std::string& origin, const std::string& text) {
+  int index = -1;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), index);
+  if (text.empty() || text[0] == '-' || ec != std::errc() || end != text.data() + text.size())
+    throw yaml::ConfigError(origin + ": [" + text + "] is not a list index");
+  return index;
+}
+
+// Lookups through a const node: yaml-cpp's non-const operator[] adds the key
+// it looks for, which here would grow the shared defaults with every key
+// ever set. An absent child is an undefined (but valid) node.
+YAML::Node lookup(const YAML::Node& n, const std::string& key) {
+  if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node child = n[key];
+  return child.IsDefined() ? child : YAML::Node(YAML::NodeType::Undefined);
+}
+YAML::Node lookup(const YAML::Node& n, int index) {
+  if (!n.IsSequence() || index >= static_cast<int>(n.size())) return YAML::Node(YAML::NodeType::Undefined);
+  return n[index];
+}
+
+}  // namespace
+
+void set_override(YAML::Node& root, const std::string& path, const YAML::Node& value, const std::string& origin) {
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  // Walk "a.b[2].c", creating maps on the way; a list must exist already.
+  std::size_t at = 0;
+  std::vector<std::pair<std::string, int>> parts;  // key, or index (>= 0)
+  while (at < path.size()) {
+    const auto next = path.find_first_of(".[", at);
+    const std::string key = path.substr(at, next == std::string::npos ? std::string::npos : next - at);
+    if (!key.empty()) parts.push_back({key, -1});
+    if (next == std::string::npos) break;
+    if (path[next] == '[') {
+      const auto close = path.find(']', next);
+      if (close == std::string::npos) throw yaml::ConfigError(origin + ": unclosed [");
+      parts.push_back({"", list_index(origin, path.substr(next + 1, close - next - 1))});
+      at = close + 1;
+      if (at < path.size() && path[at] == '.') ++at;
+    } else {
+      at = next + 1;
+    }
+  }
+  if (parts.empty()) throw yaml::ConfigError(origin + ": empty key");
+  // A list the file does not spell out is taken from the built-in defaults,
+  // so that paddles[1].stiffness=500 works on an empty config.
+  static const YAML::Node defaults = YAML::Load(dump_config(Config{}));
+  YAML::Node fallback = defaults;
+  YAML::Node node = root;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const bool last = i + 1 == parts.size();
+    const auto& [key, index] = parts[i];
+    if (index < 0 && !last && parts[i + 1].second >= 0 && node.IsMap() && !lookup(node, key).IsDefined() &&
+        lookup(fallback, key).IsDefined())
+      node[key] = without_positions(lookup(fallback, key));
+    fallback.reset(index >= 0 ? lookup(fallback, index) : lookup(fallback, key));
+    if (index >= 0) {
+      if (!node.IsSequence() || index >= static_cast<int>(node.size()))
+        throw yaml::ConfigError(origin + ": index [" + std::to_string(index) +
+                                "] needs that list in the config file itself");
+      if (last) node[index] = value;
+      else node.reset(node[index]);
+      continue;
+    }
+    if (!node.IsMap() && !node.IsNull()) throw yaml::ConfigError(origin + ": '" + key + "' is inside a non-mapping");
+    if (last) {
+      node[key] = value;
+    } else {
+      const YAML::Node existing = lookup(node, key);
+      if (!existing.IsDefined() || existing.IsNull()) node[key] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node child = node[key];
+      node.reset(child);
+    }
+  }
 }
 
 void apply_override(YAML::Node& root, const std::string& assignment) {
@@ -333,58 +449,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   }
   // Rebuild the value through the API: such nodes carry no position, so
   // errors about them say "--set".
-  const YAML::Node fresh = without_positions(value);
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  // Walk "a.b[2].c", creating maps on the way; a list must exist already.
-  YAML::Node node = root;
-  std::size_t at = 0;
-  std::vector<std::pair<std::string, int>> parts;  // key, or index (>= 0)
-  while (at < path.size()) {
-    const auto next = path.find_first_of(".[", at);
-    const std::string key = path.substr(at, next == std::string::npos ? std::string::npos : next - at);
-    if (!key.empty()) parts.push_back({key, -1});
-    if (next == std::string::npos) break;
-    if (path[next] == '[') {
-      const auto close = path.find(']', next);
-      if (close == std::string::npos) throw yaml::ConfigError("--set " + path + ": unclosed [");
-      parts.push_back({"", std::stoi(path.substr(next + 1, close - next - 1))});
-      at = close + 1;
-      if (at < path.size() && path[at] == '.') ++at;
-    } else {
-      at = next + 1;
-    }
-  }
-  if (parts.empty()) throw yaml::ConfigError("--set " + assignment + ": empty key");
-  // A list the file does not spell out is taken from the built-in defaults,
-  // so that paddles[1].stiffness=500 works on an empty config.
-  static const YAML::Node defaults = YAML::Load(dump_config(Config{}));
-  YAML::Node fallback = defaults;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const bool last = i + 1 == parts.size();
-    const auto& [key, index] = parts[i];
-    if (index < 0 && !last && parts[i + 1].second >= 0 && node.IsMap() && !node[key] && fallback.IsMap() &&
-        fallback[key])
-      node[key] = without_positions(fallback[key]);
-    if (fallback.IsDefined() && !fallback.IsNull())
-      fallback.reset(index >= 0 ? (fallback.IsSequence() && index < static_cast<int>(fallback.size()) ? fallback[index] : YAML::Node())
-                                : (fallback.IsMap() && fallback[key] ? fallback[key] : YAML::Node()));
-    if (index >= 0) {
-      if (!node.IsSequence() || index >= static_cast<int>(node.size()))
-        throw yaml::ConfigError("--set " + path + ": index [" + std::to_string(index) +
-                                "] needs that list in the config file itself");
-      if (last) node[index] = fresh;
-      else node.reset(node[index]);
-      continue;
-    }
-    if (!node.IsMap() && !node.IsNull()) throw yaml::ConfigError("--set " + path + ": '" + key + "' is inside a non-mapping");
-    if (last) {
-      node[key] = fresh;
-    } else {
-      if (!node[key] || node[key].IsNull()) node[key] = YAML::Node(YAML::NodeType::Map);
-      YAML::Node child = node[key];
-      node.reset(child);
-    }
-  }
+  set_override(root, path, without_positions(value), "--set " + path);
 }
 
 namespace {

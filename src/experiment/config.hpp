@@ -122,6 +122,11 @@ void apply_override(YAML::Node& root, const std::string& assignment);
 // first, so its errors name it; a sweep section is refused.
 std::vector<std::string> overrides_from_file(const std::string& path);
 
+// Sets `value` at a dotted path such as "paddles[1].stiffness", as --set
+// does; the value keeps the positions it has (a sweep's variations keep
+// their file positions). Errors in the path start with `origin`.
+void set_override(YAML::Node& root, const std::string& path, const YAML::Node& value, const std::string& origin);
+
 // The scene file to load (the built-in one when scene.model is empty).
 std::string scene_path(const Config& config);
 
