@@ -33,9 +33,14 @@ def main(folder, prefix, *groups):
     rows = read_csv(os.path.join(folder, "summary.csv"))
     groups = list(groups) or sorted({r["group"] for r in rows}, key=lambda g: [r["group"] for r in rows].index(g))
     by = {g: [r for r in rows if r["group"] == g] for g in groups}
-    fig, axes = plt.subplots(1, len(groups), figsize=(6.4 * len(groups), 5.2), dpi=110, squeeze=False)
-    for ax, g in zip(axes[0], groups):
-        draw(ax, by[g], f"{g}: {len(by[g])} goals", size=38, annotate=False)
+    columns = min(len(groups), 4)
+    rows_n = (len(groups) + columns - 1) // columns
+    fig, axes = plt.subplots(rows_n, columns, figsize=(6.4 * columns, 5.2 * rows_n), dpi=90 if rows_n > 1 else 110,
+                             squeeze=False)
+    for k, g in enumerate(groups):
+        draw(axes[k // columns][k % columns], by[g], f"{g}: {len(by[g])} goals", size=38, annotate=False)
+    for k in range(len(groups), rows_n * columns):
+        axes[k // columns][k % columns].axis("off")
     fig.tight_layout()
     fig.savefig(prefix + ".png")
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Success and peak force against body size in the population study, from
 population.csv (scripts/population_tables.py). Top left: the share of the
-three goals each body succeeds at (filled: limbmpc's criterion, open: the
-paper's), one colour per passive-moment setting, nudged apart so that equal
+three goals each body succeeds at (filled: success by the paper's criteria,
+open: success with both 5 s holds completed), one colour per passive-moment setting, nudged apart so that equal
 values stay visible. The other panels: the largest paddle force of each
 goal against stature (open markers: the trial failed). All with h(q) in the
 controller's model. Usage: plot_population.py results/population"""
@@ -30,14 +30,14 @@ def main(run):
         for sex, marker in MARKERS.items():
             sel = [r for r in rows if r["passive"] == passive and r["sex"] == sex]
             statures = sorted({num(r["stature"]) for r in sel})
-            for reading, filled in (("success", True), ("paper", False)):
-                share = [sum(r[reading] == "true" for r in sel if num(r["stature"]) == s) /
+            for reading, filled in (("success", True), ("held", False)):
+                share = [sum(r["success"] == "true" and (reading == "success" or r["held"] == "true") for r in sel if num(r["stature"]) == s) /
                          sum(1 for r in sel if num(r["stature"]) == s) for s in statures]
                 x = [s + NUDGE[passive] for s in statures]
                 share_ax.plot(x, share, ls="-" if filled else "none", marker=marker, color=colour,
                               mfc=colour if filled else "none", ms=7 if filled else 11,
                               label=f"{sex}, {passive}" if filled else None)
-    share_ax.set_title("share of the three goals that succeed\n(filled: limbmpc's criterion, open: the paper's)")
+    share_ax.set_title("share of the three goals that succeed\n(filled: paper's criteria; open: and both holds completed)")
     share_ax.set_ylabel("share of goals")
     share_ax.set_ylim(-0.05, 1.05)
     share_ax.legend(fontsize=7, loc="lower left", ncol=2)

@@ -4,11 +4,10 @@ folder: population.csv (one row per trial with the body's sex, stature and
 mass, both readings of success, and the force the passive moments add) and
 bodies.md (a table per body, and a summary over all of them).
 
-Success is read two ways. `success` is limbmpc's: goal and start reached
-within T, slip <= 1.5 cm, and both 5 s holds completed. `paper` is the
-paper's criteria alone (Sec. IV-E): goal reached within T, start reached
-within the same T, slip <= 1.5 cm; a hold that did not settle is not held
-against it, but a trial that never lowered the leg cannot meet it.
+`success` is the trial's own (summary.csv): the paper's criteria (Sec. IV-E),
+goal and start each reached within T, no paddle slipping over 1.5 cm.
+`held`: both 5 s holds (at the goal, at the start) completed, not a
+criterion. Nothing is recomputed here.
 Deterministic: the same run folder gives the same files.
 Usage: population_tables.py results/population"""
 import csv
@@ -38,18 +37,6 @@ def human_of(run, trial_id):
     return out["sex"], float(out["stature"]), float(out["mass"])
 
 
-def paper_success(r):
-    t = num(r["allowed_time"])
-    return (r["reached_goal"] == "true" and 0 <= num(r["time_to_goal"]) <= t and r["returned"] == "true"
-            and 0 <= num(r["time_to_start"]) <= t and num(r["max_slip_cm"]) <= 1.5)
-
-
-def lift_within_t(r):
-    """The lift alone met the paper's criteria: goal within T, slip so far <= 1.5 cm."""
-    t = num(r["allowed_time"])
-    return r["reached_goal"] == "true" and 0 <= num(r["time_to_goal"]) <= t and num(r["max_slip_cm"]) <= 1.5
-
-
 def main(run):
     rows = read_csv(os.path.join(run, "summary.csv"))
     table = []
@@ -58,7 +45,7 @@ def main(run):
         table.append({
             "id": r["id"], "goal": r["id"].split("-")[0], "body": r["body"], "sex": sex, "stature": stature,
             "mass": mass, "passive": r["passive"], "model": r["model"], "success": r["success"] == "true",
-            "paper": paper_success(r), "lift": lift_within_t(r), "failure": r["failure"], "allowed_time": num(r["allowed_time"]),
+            "held": r["held_goal"] == "true" and r["held_start"] == "true", "failure": r["failure"], "allowed_time": num(r["allowed_time"]),
             "time_to_goal": num(r["time_to_goal"]), "time_to_start": num(r["time_to_start"]),
             "max_slip_cm": num(r["max_slip_cm"]), "max_force": num(r["max_force"]),
         })
@@ -68,7 +55,7 @@ def main(run):
     by_key = {(t["body"], t["goal"], t["passive"], t["model"]): t for t in table}
     for t in table:
         t["force_added"] = t["max_force"] - by_key[(t["body"], t["goal"], "none", t["model"])]["max_force"]
-    columns = ["id", "goal", "body", "sex", "stature", "mass", "passive", "model", "success", "paper", "lift", "failure",
+    columns = ["id", "goal", "body", "sex", "stature", "mass", "passive", "model", "success", "held", "failure",
                "allowed_time", "time_to_goal", "time_to_start", "max_slip_cm", "max_force", "force_added"]
     with open(os.path.join(run, "population.csv"), "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
@@ -80,19 +67,16 @@ def main(run):
 
     goals = sorted({t["goal"] for t in table})
     md = ["# Population study: who it works for", "",
-          "From the sweep in this run folder's `config.yaml`. `success`: limbmpc's criterion (goal and "
-          "start within T, slip ≤ 1.5 cm, both 5 s holds completed); `paper`: the paper's criteria alone (goal and "
-          "start within T, slip ≤ 1.5 cm). `+force`: the largest paddle force minus that of the same body, goal and "
-          "model without passive moments. `lift`: the lift alone met the paper's criteria (goal within T, no slip over "
-          "1.5 cm); a trial whose goal hold did not settle stops there and is never lowered, so `lift` bounds what a "
-          "success criterion without the hold could count. Model `h`: the controller's h(q) is the person's passive "
+          "From the sweep in this run folder's `config.yaml` (scripts/population_tables.py). `success`: the paper's "
+          "criteria (goal and start each within T, slip ≤ 1.5 cm); `held`: both 5 s holds completed (not a criterion). "
+          "`+force`: the largest paddle force minus that of the same body, goal and "
+          "model without passive moments. Model `h`: the controller's h(q) is the person's passive "
           "moments; `no_h`: h = 0 (with passive moments off the two are the same trial).", "", "## Summary", "",
-          "| passive | model | success | paper | lift | mean max force (N) | mean +force (N) |", "|---|---|---|---|---|---|---|"]
+          "| passive | model | success | held | mean max force (N) | mean +force (N) |", "|---|---|---|---|---|---|"]
     for p in PASSIVE:
         for m in MODELS:
             sel = [t for t in table if t["passive"] == p and t["model"] == m]
-            md.append(f"| {p} | {m} | {sum(t['success'] for t in sel)}/{len(sel)} | {sum(t['paper'] for t in sel)}/{len(sel)} "
-                      f"| {sum(t['lift'] for t in sel)}/{len(sel)} "
+            md.append(f"| {p} | {m} | {sum(t['success'] for t in sel)}/{len(sel)} | {sum(t['held'] for t in sel)}/{len(sel)} "
                       f"| {fmt(sum(t['max_force'] for t in sel) / len(sel), 1)} | {fmt(sum(t['force_added'] for t in sel) / len(sel), 1)} |")
     md += ["", "Largest paddle force (N), model with h(q): " + " / ".join(PASSIVE) + " passive moments; `*` marks a failed trial.",
            "", "| body | " + " | ".join(goals) + " |", "|---|" + "---|" * len(goals)]
@@ -105,18 +89,18 @@ def main(run):
     sel = [t for t in table if t["passive"] == "healthy" and t["model"] == "h"]
     if sel:
         md += ["", f"Healthy passive moments with h(q) in the model: {sum(t['success'] for t in sel)}/{len(sel)} succeed "
-               f"({100 * sum(t['success'] for t in sel) / len(sel):.0f} %), {sum(t['paper'] for t in sel)}/{len(sel)} by the paper's criteria."]
+               f"({100 * sum(t['success'] for t in sel) / len(sel):.0f} %), {sum(t['held'] for t in sel)}/{len(sel)} hold both."]
     for b in BODIES:
         any_t = next(t for t in table if t["body"] == b)
         md += ["", f"## {b}: {any_t['sex']}, {any_t['stature']:g} m, {any_t['mass']:g} kg", "",
-               "| goal | passive | model | success | paper | lift | to goal (s) | to start (s) | T (s) | max slip (cm) | max force (N) | +force (N) | failure |",
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+               "| goal | passive | model | success | held | to goal (s) | to start (s) | T (s) | max slip (cm) | max force (N) | +force (N) | failure |",
+               "|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for g in goals:
             for p in PASSIVE:
                 for m in MODELS:
                     t = by_key[(b, g, p, m)]
-                    md.append(f"| {g} | {p} | {m} | {'yes' if t['success'] else 'no'} | {'yes' if t['paper'] else 'no'} "
-                              f"| {'yes' if t['lift'] else 'no'} | {fmt(t['time_to_goal'], 1) if t['time_to_goal'] >= 0 else '-'} "
+                    md.append(f"| {g} | {p} | {m} | {'yes' if t['success'] else 'no'} | {'yes' if t['held'] else 'no'} "
+                              f"| {fmt(t['time_to_goal'], 1) if t['time_to_goal'] >= 0 else '-'} "
                               f"| {fmt(t['time_to_start'], 1) if t['time_to_start'] >= 0 else '-'} | {fmt(t['allowed_time'], 1)} "
                               f"| {fmt(t['max_slip_cm'], 3)} | {fmt(t['max_force'], 1)} | {fmt(t['force_added'], 1)} | {t['failure'] or ''} |")
     with open(os.path.join(run, "bodies.md"), "w") as f:

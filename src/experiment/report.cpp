@@ -145,15 +145,16 @@ void write_table(const Manifest& manifest, const std::map<int, Found>& found, co
     for (std::size_t i = 0; i < commits.size(); ++i) md << (i ? ", " : "") << commits[i];
     md << "); rerun the sweep with one build to compare like with like.**\n\n";
   }
-  tcsv << "group,trials,finished,successes,held_goal,held_start,mean_slip_cm,sd_slip_cm,mean_r2,sd_r2,mean_max_force,"
-          "sd_max_force,max_max_force\n";
+  tcsv << "group,trials,finished,unreachable,successes,held_goal,held_start,mean_slip_cm,sd_slip_cm,mean_r2,sd_r2,"
+          "mean_max_force,sd_max_force,max_max_force,mean_time_to_goal,sd_time_to_goal\n";
   md << "| Group | Success | Held (goal, start) | Mean Slip (cm) | Mean Linear Fit (R²) | Mean Max Force (N) | "
-        "Max Max Force (N) |\n"
-     << "|---|---|---|---|---|---|---|\n";
+        "Max Max Force (N) | Time to goal (s) |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
   for (const std::string& g : group_order) {
-    Stats slip, r2, force;
-    int ok = 0, held_goal = 0, held_start = 0;
+    Stats slip, r2, force, time_to_goal;
+    int ok = 0, held_goal = 0, held_start = 0, unreachable = 0;
     for (const Json* s : rows[g]) {
+      unreachable += !s->value("reachable", true);
       held_goal += s->value("held_goal", false);
       held_start += s->value("held_start", false);
       if (!s->value("success", false)) continue;
@@ -161,22 +162,28 @@ void write_table(const Manifest& manifest, const std::map<int, Found>& found, co
       slip.add(json_to_double(s->value("mean_slip_cm", Json()), "mean_slip_cm"));
       r2.add(json_to_double(s->value("mean_r2", Json()), "mean_r2"));
       force.add(json_to_double(s->value("max_force", Json()), "max_force"));
+      time_to_goal.add(json_to_double(s->value("time_to_goal", Json()), "time_to_goal"));
     }
     const int n = planned[g], finished = static_cast<int>(rows[g].size());
-    tcsv << csv_field(g) << ',' << n << ',' << finished << ',' << ok << ',' << held_goal << ',' << held_start << ','
-         << format_number(slip.mean()) << ','
-         << format_number(slip.sd()) << ',' << format_number(r2.mean()) << ',' << format_number(r2.sd()) << ','
-         << format_number(force.mean()) << ',' << format_number(force.sd()) << ',' << format_number(force.max())
-         << '\n';
-    md << "| " << g << " | " << ok << "/" << n << " trials" << (finished < n ? " (" + std::to_string(n - finished) + " not run)" : "")
-       << " | " << held_goal << ", " << held_start << " | " << fixed(slip.mean(), 3) << " ± " << fixed(slip.sd(), 3) << " | " << fixed(r2.mean(), 4) << " ± "
-       << fixed(r2.sd(), 4) << " | " << fixed(force.mean(), 2) << " ± " << fixed(force.sd(), 2) << " | "
-       << fixed(force.max(), 2) << " |\n";
+    tcsv << csv_field(g) << ',' << n << ',' << finished << ',' << unreachable << ',' << ok << ',' << held_goal << ','
+         << held_start << ',' << format_number(slip.mean()) << ',' << format_number(slip.sd()) << ','
+         << format_number(r2.mean()) << ',' << format_number(r2.sd()) << ',' << format_number(force.mean()) << ','
+         << format_number(force.sd()) << ',' << format_number(force.max()) << ',' << format_number(time_to_goal.mean())
+         << ',' << format_number(time_to_goal.sd()) << '\n';
+    std::string notes;
+    if (unreachable > 0) notes += std::to_string(unreachable) + " unreachable";
+    if (finished < n) notes += (notes.empty() ? "" : ", ") + std::to_string(n - finished) + " not run";
+    md << "| " << g << " | " << ok << "/" << n << " trials" << (notes.empty() ? "" : " (" + notes + ")") << " | "
+       << held_goal << ", " << held_start << " | " << fixed(slip.mean(), 3) << " ± " << fixed(slip.sd(), 3) << " | "
+       << fixed(r2.mean(), 4) << " ± " << fixed(r2.sd(), 4) << " | " << fixed(force.mean(), 2) << " ± "
+       << fixed(force.sd(), 2) << " | " << fixed(force.max(), 2) << " | " << fixed(time_to_goal.mean(), 1) << " ± "
+       << fixed(time_to_goal.sd(), 1) << " |\n";
   }
   md << "\nSuccess as the paper defines it (Sec. IV-E): the goal, then the start, each reached within 0.01 rad in\n"
         "less than T, and no paddle slipping more than 1.5 cm. Held: trials whose 5 s hold at the goal (at the start)\n"
-        "completed, not a criterion. Means ± sample SD over the successful trials of each group (as the paper's\n"
-        "Table I); a metric that is not a number in a trial (an R² of a joint that did not move) is left out.\n";
+        "completed, not a criterion. Unreachable: the goal pose puts the leg into the platform (not run, not a\n"
+        "success). Means ± sample SD over the successful trials of each group (as the paper's Table I); a metric\n"
+        "that is not a number in a trial (an R² of a joint that did not move) is left out.\n";
   write_file_atomically(out / "table.csv", tcsv.str());
   write_file_atomically(out / "table.md", md.str());
 }

@@ -182,11 +182,35 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   Reader sweep = top.map("sweep");
   std::vector<Goal> goals = read_goals(sweep);
   const std::vector<VariationSet> sets = read_variations(sweep);
-  std::string group_by = "goal";
-  sweep.read("group_by", group_by);
-  bool known = group_by == "goal" || group_by == "none";
-  for (const auto& s : sets) known |= s.name == group_by;
-  if (!known) sweep.fail("group_by", "must be goal, none, or the name of a variation set");
+  // group_by: one name or a list of them; a trial's group is its goal's
+  // and/or options' names, in that order, joined by '-'.
+  std::vector<std::string> group_keys = {"goal"};
+  if (const YAML::Node g = sweep.raw("group_by"); g && g.IsSequence()) {
+    group_keys.clear();
+    std::set<std::string> seen;
+    for (const auto& item : g) {
+      if (!item.IsScalar() || item.Scalar() == "none")
+        sweep.fail_node(item, "group_by", "a list of goal and variation set names");
+      if (!seen.insert(item.Scalar()).second) sweep.fail_node(item, "group_by", "'" + item.Scalar() + "' is listed twice");
+      group_keys.push_back(item.Scalar());
+    }
+    if (group_keys.empty()) sweep.fail("group_by", "an empty list: use none");
+  } else if (g) {
+    if (!g.IsScalar()) sweep.fail("group_by", "must be goal, none, a variation set's name or a list of them");
+    group_keys = {g.Scalar()};
+    if (g.Scalar() == "none") group_keys.clear();
+  }
+  std::vector<int> group_sets;  // -1: the goal
+  for (const std::string& key : group_keys) {
+    int index = key == "goal" ? -1 : -2;
+    for (std::size_t k = 0; k < sets.size(); ++k)
+      if (sets[k].name == key) index = static_cast<int>(k);
+    if (index == -2) sweep.fail("group_by", "'" + key + "' is not goal, none, or the name of a variation set");
+    group_sets.push_back(index);
+  }
+  std::string group_by;
+  for (const std::string& key : group_keys) group_by += (group_by.empty() ? "" : ",") + key;
+  if (group_by.empty()) group_by = "none";
   sweep.done();
 
   Sweep out;
@@ -272,10 +296,8 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
       } catch (const std::runtime_error& e) {
         throw yaml::ConfigError(name + ": scene.model: " + e.what() + " (in sweep trial " + t.id + ")");
       }
-      if (group_by == "goal") t.group = g.name;
-      else if (group_by != "none")
-        for (std::size_t k = 0; k < sets.size(); ++k)
-          if (sets[k].name == group_by) t.group = t.labels[k];
+      for (const int k : group_sets)
+        t.group += (t.group.empty() ? "" : "-") + (k < 0 ? g.name : t.labels[static_cast<std::size_t>(k)]);
       everything += t.id + "\n" + t.hash + "\n";
       out.trials.push_back(std::move(t));
       // Next combination of options (last set fastest).

@@ -11,7 +11,7 @@
 //         options:
 //           - {name: k500, set: {paddles[0].stiffness: 500, paddles[1].stiffness: 500}}
 //           - {name: k1000}
-//     group_by: goal          # goal, a variation set's name, or none
+//     group_by: goal          # goal, a variation set's name, none, or a list
 #pragma once
 
 #include <string>
@@ -36,7 +36,7 @@ struct TrialSpec {
 struct Sweep {
   std::vector<TrialSpec> trials;
   std::vector<std::string> set_names;
-  std::string group_by;               // "goal", a set name, or "none"
+  std::string group_by;               // "goal", a set name, "none", or names joined by ","
   std::string resolved;               // config.yaml: the base config and the sweep section
   std::string hash;                   // of every trial's id and config
 };

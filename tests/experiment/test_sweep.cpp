@@ -9,6 +9,8 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
+#include <sstream>
 #include <thread>
 
 #include "common/yaml_reader.hpp"
@@ -63,6 +65,26 @@ TEST(Sweep, ExpandsIntoStableReadableIds) {
   EXPECT_NE(changed.hash, s.hash);
 }
 
+// group_by a list: the rows of the table are the combinations, e.g. of goal
+// and controller, named in the list's order.
+TEST(Sweep, GroupByAListJoinsTheNamesInItsOrder) {
+  auto groups = [&](const char* group_by) {
+    std::string t = kSweep;
+    t.replace(t.find("group_by: k"), std::string("group_by: k").size(), std::string("group_by: ") + group_by);
+    std::vector<std::string> out;
+    for (const auto& trial : expand_sweep_text(t, "g.yaml", {}).trials) out.push_back(trial.group);
+    return out;
+  };
+  const std::vector<std::string> a = groups("[mass, goal]");
+  EXPECT_EQ(a[0], "m100-a");
+  EXPECT_EQ(a[1], "m115-a");
+  EXPECT_EQ(a[4], "m100-t0.24_s-0.16");
+  EXPECT_EQ(groups("[goal]")[4], "t0.24_s-0.16");
+  EXPECT_EQ(groups("goal")[4], "t0.24_s-0.16");
+  EXPECT_EQ(groups("none")[4], "");
+  EXPECT_EQ(groups("[goal, k, mass]")[3], "a-k2000-m115");
+}
+
 TEST(Sweep, GoalGridKeepsOnlyGoalsThatDoNotHyperextend) {
   const Sweep s = expand_sweep_text("sweep: {goal_grid: {thigh: [0.157, 0.314], shank: [-0.4, 0.0, 0.3]}}\n", "g.yaml", {});
   // shank - thigh <= -0.01: (0.157: -0.4, 0.0), (0.314: -0.4, 0.0, 0.3).
@@ -79,7 +101,11 @@ TEST(Sweep, BrokenSweepsNameFileLineAndKey) {
       {"sweep: {goalz: []}\n", "b.yaml:1:9: sweep.goalz: unknown key"},
       {"sweep:\n  goals: [[0.3]]\n", "sweep.goals[0]: expected 2 numbers"},
       {"sweep:\n  variations:\n    - name: k\n      options: [{name: a}, {name: a}]\n", "'a' is used twice"},
-      {"sweep: {group_by: colour}\n", "sweep.group_by: must be goal, none, or the name of a variation set"},
+      {"sweep: {group_by: colour}\n", "sweep.group_by: 'colour' is not goal, none, or the name of a variation set"},
+      {"sweep: {group_by: [goal, goal]}\n", "b.yaml:1:26: sweep.group_by: 'goal' is listed twice"},
+      {"sweep: {group_by: []}\n", "sweep.group_by: an empty list: use none"},
+      {"sweep: {group_by: [goal, none]}\n", "sweep.group_by: a list of goal and variation set names"},
+      {"sweep: {group_by: {a: 1}}\n", "sweep.group_by: must be goal, none, a variation set's name or a list of them"},
       {"sweep:\n  variations:\n    - name: k\n      options:\n        - {name: x, set: {model.mass_scale: -2}}\n",
        "model.mass_scale: must be > 0 (got -2) (in sweep trial"},
       {"sweep:\n  goals: [[0.3, 0.1], [0.3, 0.1]]\n", "occurs twice"},
@@ -145,6 +171,30 @@ TEST(Sweep, VariationsCannotMoveATrialOffItsGoal) {
   }
 }
 
+// A CSV file of plain fields (no quoting) as rows of column -> text.
+std::vector<std::map<std::string, std::string>> read_plain_csv(const fs::path& path) {
+  std::istringstream in(read_text(path));
+  std::string line;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> out(1);
+    for (char c : l) {
+      if (c == ',') out.emplace_back();
+      else out.back().push_back(c);
+    }
+    return out;
+  };
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 TEST(Run, BadConfigWritesNothingAndExitsTwo) {
   TempDir dir;
   write_text(dir / "bad.yaml", "sweep: {goals: [[0.3, 0.1]], colour: red}\n");
@@ -162,6 +212,26 @@ TEST(Run, JobsOneAndTwoGiveByteIdenticalFilesAndShardsMergeToTheSame) {
   ASSERT_EQ(run_limbmpc("run " + cfg + " --jobs 2 --out '" + (dir / "two").string() + "'").exit_code, 0);
   for (const char* f : {"summary.csv", "table.csv", "table.md"})
     EXPECT_EQ(read_text(dir / "one" / f), read_text(dir / "two" / f)) << f;
+  // Each table row counts and averages its group's rows of summary.csv.
+  const auto summary = read_plain_csv(dir / "one" / "summary.csv");
+  const auto table = read_plain_csv(dir / "one" / "table.csv");
+  ASSERT_EQ(table.size(), 2u);  // group_by: k
+  for (const auto& row : table) {
+    int trials = 0, successes = 0;
+    double time_sum = 0.0;
+    for (const auto& trial : summary) {
+      if (trial.at("group") != row.at("group")) continue;
+      ++trials;
+      if (trial.at("success") != "true") continue;
+      ++successes;
+      time_sum += std::stod(trial.at("time_to_goal"));
+    }
+    EXPECT_EQ(std::stoi(row.at("trials")), trials) << row.at("group");
+    EXPECT_EQ(std::stoi(row.at("successes")), successes) << row.at("group");
+    EXPECT_EQ(row.at("unreachable"), "0");
+    ASSERT_GT(successes, 0) << row.at("group");
+    EXPECT_NEAR(std::stod(row.at("mean_time_to_goal")), time_sum / successes, 1e-9) << row.at("group");
+  }
   for (const auto& e : fs::directory_iterator(dir / "one" / "trials")) {
     const std::string id = e.path().filename().string();
     EXPECT_EQ(read_text(e.path() / "steps.csv"), read_text(dir / "two" / "trials" / id / "steps.csv")) << id;

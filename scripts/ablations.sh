@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The ablation study (README "Controllers and ablations"). Builds, then runs
+# with every core, resumably (rerun to finish an interrupted run):
+#   results/ablations/table1/   configs/ablations.yaml: Table I's study, 7 controllers
+#   results/ablations/goals/    configs/ablations_goals.yaml: the 25 goals, 7 controllers
+# and writes results/ablations/ablations.md (both tables), goal_maps.{png,csv,md}
+# (one map per controller, goal by goal) and wall_time.txt.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+source scripts/lib/packages.sh
+
+limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
+limbmpc_build build
+
+py=/usr/bin/python3
+out=results/ablations
+mkdir -p "$out"
+start=$(date +%s)
+build/limbmpc run configs/ablations.yaml --resume --out "$out/table1"
+build/limbmpc run configs/ablations_goals.yaml --resume --out "$out/goals"
+end=$(date +%s)
+
+"$py" scripts/plot_goal_map.py "$out/goals" "$out/goal_maps"
+{
+  echo "# Ablations: every controller on the paper's studies"
+  echo
+  echo "Made by scripts/ablations.sh; each table is \`limbmpc report\`'s table.md of its run folder."
+  echo
+  echo "## Goals 1 and 2 with Table I's nine settings (configs/ablations.yaml)"
+  echo
+  cat "$out/table1/table.md"
+  echo
+  echo "## The 25 goals of Fig. 4 (configs/ablations_goals.yaml)"
+  echo
+  cat "$out/goals/table.md"
+} > "$out/ablations.md"
+echo "studies: $((end - start)) s wall on $(nproc) cores ($(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))" \
+  > "$out/wall_time.txt"
+cat "$out/ablations.md" "$out/wall_time.txt"

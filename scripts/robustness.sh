@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The sensing robustness study (README "Imperfect sensing"). Builds, then runs
+# configs/robustness.yaml with every core, resumably, into
+# results/robustness/, and plots success rate and peak force against each
+# defect's level (robustness.png, from the run's table.csv).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+source scripts/lib/packages.sh
+
+limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
+limbmpc_build build
+
+py=/usr/bin/python3
+out=results/robustness
+start=$(date +%s)
+build/limbmpc run configs/robustness.yaml --resume --out "$out"
+end=$(date +%s)
+"$py" scripts/plot_robustness.py "$out/table.csv" "$out/robustness.png"
+echo "study: $((end - start)) s wall on $(nproc) cores ($(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))" \
+  > "$out/wall_time.txt"
+cat "$out/table.md" "$out/wall_time.txt"
