@@ -1,8 +1,10 @@
 # Runs at build time: writes version.hpp with the current git commit and
 # whether the tree was dirty, touching the file only when it changes.
+# results/ holds what the binary writes, not what it is built from: a study
+# that regenerates it must not mark the next study's binary dirty.
 execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${SOURCE_DIR}
                 OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${SOURCE_DIR}
+execute_process(COMMAND git status --porcelain --untracked-files=no -- . :!results WORKING_DIRECTORY ${SOURCE_DIR}
                 OUTPUT_VARIABLE status OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT commit)
   set(commit unknown)
