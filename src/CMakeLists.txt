@@ -24,9 +24,12 @@ limbmpc_library(limbmpc_qp
           qp/nlopt_solver.cpp qp/soft_constraints.cpp
   DEPS Eigen3::Eigen NLopt::nlopt_cxx)
 
+# Every .cpp in mpc/: a new controller is one new file (and its line in
+# controller_registry.cpp), no edit here.
+file(GLOB LIMBMPC_MPC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpc/*.cpp)
+list(SORT LIMBMPC_MPC_SOURCES)
 limbmpc_library(limbmpc_mpc
-  SOURCES mpc/fig2_qp.cpp mpc/trajectory.cpp mpc/controller.cpp mpc/paper_mpc.cpp mpc/kinematic_controller.cpp
-          mpc/velocity_mpc.cpp mpc/controller_registry.cpp
+  SOURCES ${LIMBMPC_MPC_SOURCES}
   DEPS limbmpc_limb limbmpc_qp)
 
 limbmpc_library(limbmpc_sim

@@ -63,7 +63,7 @@ limbmpc_test(test_mpc
   DEPS limbmpc_mpc)
 
 limbmpc_test(test_trial
-  SOURCES experiment/test_trial.cpp experiment/test_path_planner.cpp
+  SOURCES experiment/test_trial.cpp experiment/test_path_planner.cpp experiment/follow_contacts_controller.cpp
   DEPS limbmpc_experiment)
 add_dependencies(test_trial limbmpc)
 

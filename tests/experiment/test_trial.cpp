@@ -8,6 +8,10 @@
 #include "experiment/trial_output.hpp"
 #include "support/run_command.hpp"
 
+namespace limbmpc::mpc {
+std::unique_ptr<LimbController> make_follow_contacts(const ControllerContext& context);  // follow_contacts_controller.cpp
+}  // namespace limbmpc::mpc
+
 namespace limbmpc::experiment {
 namespace {
 
@@ -148,6 +152,27 @@ TEST(Trial, AControllerDefinedInATestRunsThroughTheProtocol) {
   const std::string csv = testing::read_text(dir / "steps.csv");
   EXPECT_NE(csv.find(",step,calls,note,slip_thigh,"), std::string::npos);
   EXPECT_NE(csv.find(",hard,1,\"still, as asked\","), std::string::npos);  // CSV-quoted: it has a comma
+}
+
+// README's worked example (follow_contacts_controller.cpp), registered the
+// way controller_registry.cpp's one line would: the leg follows it upward.
+TEST(Trial, TheReadmesExampleControllerRunsThroughTheProtocol) {
+  mpc::register_controller("follow_contacts", "each paddle follows J dq_des, at most 5 mm a step",
+                           mpc::make_follow_contacts);
+  const Config config = parse_config("controller: {type: follow_contacts}\nprotocol: {goal: [0.35, 0.0], hold_time: 1}\n",
+                                     "<test>");
+  const TrialResult r = run_trial(scene(), config);
+  ASSERT_EQ(r.diagnostic_names, (std::vector<std::string>{"step_scale"}));
+  ASSERT_GT(r.steps.size(), 10u);
+  double highest = -1.0;
+  for (const StepRecord& s : r.steps) {
+    const double scale = std::get<double>(s.diagnostics[0]);
+    EXPECT_GT(scale, 0.0);
+    EXPECT_LE(scale, 1.0);
+    highest = std::max(highest, s.q[0]);
+  }
+  // Lifted from 0.2 rad most of the way to 0.35 rad.
+  EXPECT_GT(highest, 0.3) << r.metrics.failure;
 }
 
 TEST(Trial, PerfectSensingIsTheTrialWithoutASensingStageAndTheSeedDecidesTheNoise) {
