@@ -237,6 +237,11 @@ void read_protocol(Reader r, ProtocolConfig& p) {
   r.read("clearance_margin", p.clearance_margin, Range{0.0, 0.2});
   r.read("skip_unreachable", p.skip_unreachable);
   r.done();
+  // T = max|goal - start| / speed: a goal at the start has no time allowed
+  // and no movement to judge.
+  if (std::max(std::abs(p.goal[0] - p.start[0]), std::abs(p.goal[1] - p.start[1])) <= p.trajectory.q_thresh_goal)
+    r.fail("goal", "is within q_thresh_goal (" + format_number(p.trajectory.q_thresh_goal) +
+                       " rad) of the start pose: no movement to judge (its allowed time T would be 0)");
 }
 
 void read_sensing(Reader r, SensingConfig& s, int joints, int force_components) {

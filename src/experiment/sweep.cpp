@@ -1,5 +1,7 @@
 #include "experiment/sweep.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -31,6 +33,7 @@ struct VariationSet {
 struct Goal {
   std::string name;
   double thigh, shank;
+  bool from_grid = false;
 };
 
 // A sweep may not expand into more trials than this: a few lines of YAML
@@ -110,7 +113,7 @@ std::vector<Goal> read_goals(Reader& sweep) {
       grid.fail("thigh", "the grid has more than " + count_text(kMaxTrials) + " goals");
     for (double t : thighs)
       for (double s : shanks)
-        if (s - t <= max_knee + 1e-12) add({goal_label(t, s), t, s}, grid.node(), "goal_grid");
+        if (s - t <= max_knee + 1e-12) add({goal_label(t, s), t, s, true}, grid.node(), "goal_grid");
   } else {
     sweep.raw("goal_grid");
   }
@@ -218,6 +221,13 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   out.group_by = group_by;
   // The base config must be valid by itself (the sweep section aside).
   const Config base_config = read_config_node(split(load()).first, name);
+  // A grid point at the start pose is no movement (its allowed time T would
+  // be 0); the grid leaves it out, as it leaves out hyperextended knees.
+  const ProtocolConfig& p = base_config.protocol;
+  std::erase_if(goals, [&p](const Goal& g) {
+    return g.from_grid && std::max(std::abs(g.thigh - p.start[0]), std::abs(g.shank - p.start[1])) <=
+                              p.trajectory.q_thresh_goal;
+  });
   if (goals.empty())
     goals.push_back({goal_label(base_config.protocol.goal[0], base_config.protocol.goal[1]),
                      base_config.protocol.goal[0], base_config.protocol.goal[1]});
