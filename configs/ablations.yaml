@@ -1,8 +1,8 @@
 # Ablations, part 1 (README "Controllers and ablations"): the paper's Table I
 # study (Goals 1 and 2, the nine settings of configs/paper_table1.yaml) with
 # every controller: the paper's MPC, its QP with one part removed at a time,
-# the kinematic baseline and tracking_mpc (configs/beyond_paper.yaml).
-# 7 controllers x 2 goals x 9 settings = 126 trials; one table row per
+# the kinematic baseline, velocity_mpc and tracking_mpc (configs/beyond_paper.yaml).
+# 8 controllers x 2 goals x 9 settings = 144 trials; one table row per
 # controller and goal. Part 2, the 25 goals: ablations_goals.yaml.
 # scripts/ablations.sh runs both into results/ablations/.
 sweep:
@@ -18,6 +18,7 @@ sweep:
         - {name: no_normal_band, set: {controller.type: paper_mpc_no_normal_band}}
         - {name: no_step_limit, set: {controller.type: paper_mpc_no_step_limit}}
         - {name: kinematic, set: {controller.type: kinematic}}
+        - {name: velocity, set: {controller.type: velocity_mpc, controller.velocity_gain: 3}}
         - {name: tracking, set: {controller.type: tracking_mpc, controller.velocity_gain: 3}}
     - name: setting
       options:

@@ -1,7 +1,7 @@
 # Ablations, part 2 (README "Controllers and ablations"): the 25 goals of
 # configs/paper_fig4.yaml with every controller of ablations.yaml. Goals the
 # leg cannot reach (6 of 25: the goal pose puts it into the platform) are
-# reported and not run. 7 x 25 = 175 trials; one table row per controller.
+# reported and not run. 8 x 25 = 200 trials; one table row per controller.
 protocol:
   skip_unreachable: true
 sweep:
@@ -40,5 +40,6 @@ sweep:
         - {name: no_normal_band, set: {controller.type: paper_mpc_no_normal_band}}
         - {name: no_step_limit, set: {controller.type: paper_mpc_no_step_limit}}
         - {name: kinematic, set: {controller.type: kinematic}}
+        - {name: velocity, set: {controller.type: velocity_mpc, controller.velocity_gain: 3}}
         - {name: tracking, set: {controller.type: tracking_mpc, controller.velocity_gain: 3}}
   group_by: controller
