@@ -4,6 +4,7 @@ scene:
   paddle_hinge_damping: 20
   noslip_iterations: -1
 controller:
+  type: "paper_mpc"
   rate_hz: 3
   weights: {alpha: 5e+09, beta: 500, gamma: 1}
   limits:
@@ -16,7 +17,16 @@ controller:
   solver: active_set
   soft_mode: true
   geometric_stiffness: false
+  velocity_gain: 3
   infeasible_streak: 45
+sensing:
+  angle_noise: 0
+  force_noise: 0
+  angle_bias: []
+  force_bias: []
+  latency: 0
+  force_filter_hz: 0
+  seed: 1
 protocol:
   start: [0.2, -0.1]
   goal: [0.314, 0]
@@ -27,9 +37,16 @@ protocol:
   settle_time: 2
   speed: 0.017
   cap_factor: 3
+  path: straight
+  clearance_margin: 0.01
+  skip_unreachable: false
 metrics:
   max_slip: 0.015
   lost_contact_time: 1
+human:
+  preset: paper_ragdoll
+  passive_moments: none
+  passive_scale: 1
 leg:
   gravity: 9.81
   links:
@@ -42,3 +59,5 @@ model:
   gravity_form: paper_eq20
   mass_scale: 1
   length_scale: 1
+  passive_moments: none
+  passive_scale: 1
