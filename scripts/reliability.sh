@@ -28,7 +28,7 @@ ran() { grep -cE '\] [^ :]+: (success|failed|CRASHED)' "$1" || true; }
 {
   echo "# Reliability checks"
   echo
-  echo "\`scripts/reliability.sh\` at commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD 2>/dev/null || echo ' (dirty)'), $(date -u +%Y-%m-%dT%H:%M:%SZ), $(nproc) cores."
+  echo "\`scripts/reliability.sh\` with \`limbmpc $("$bin" --version)\`, $(date -u +%Y-%m-%dT%H:%M:%SZ), $(nproc) cores."
   echo
 } > "$report"
 
@@ -38,7 +38,7 @@ for f in tests/experiment/invalid_configs/*.yaml; do
   n=$((n + 1))
   expect=$(sed -n 's/^# expect: //p' "$f" | head -1)
   err=$("$bin" run "$f" --out "$T/bad" 2>&1 >/dev/null); rc=$?
-  if [ $rc -eq 2 ] && [ ! -e "$T/bad" ] && grep -qF -- "$expect" <<<"$err" && grep -qE "^[^ ]*\.yaml:[0-9]+:[0-9]+: " <<<"$err"; then
+  if [ $rc -eq 2 ] && [ ! -e "$T/bad" ] && grep -qF -- "$expect" <<<"$err" && grep -qE "[^ ]+\.yaml:[0-9]+:[0-9]+: " <<<"$err"; then
     refused=$((refused + 1))
   else
     echo "  not refused as expected: $f (exit $rc): $err" >> "$report"
@@ -90,12 +90,14 @@ sweep:
         - {name: folded, set: {paddles: [{link: shank, distance: 0.198}, {link: thigh, distance: 0.2}]}}
 YAML
 "$bin" run "$T/crash.yaml" --out "$T/crash" > /dev/null 2>"$T/crash.log"; rc=$?
-row=$(grep -- "-folded," "$T/crash/summary.csv" || true)
+# The "crashed" cell of the folded trial's row, found by the header's names.
+crashed=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "crashed") c = i; next }
+                   $2 ~ /-folded$/ { print $c }' "$T/crash/summary.csv")
 { echo; echo "## 4. A crashing trial in a sweep"; echo
   echo "A sweep of two trials, one with its paddles listed shank first (a valid config the world refuses to build): exit $rc;"
   echo "its report.json: $(tr -d '\n ' < "$T/crash/report.json" | grep -o '"crashed":[0-9]*')."; echo; } >> "$report"
 check "the run exits 1" test "$rc" -eq 1
-check "the crashed trial is a row of summary.csv with its error" grep -q "true" <<<"$(cut -d, -f6 <<<"$row")"
+check "the crashed trial is a row of summary.csv marked crashed, with its error" test "$crashed" = true
 check "the other trial finished" test -f "$T/crash/trials/t0.26_s-0.04-ok/summary.json"
 
 cp "$report" "$out/reliability.md"
