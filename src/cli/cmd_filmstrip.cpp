@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/trial_frames.hpp"
+#include "experiment/scene_source.hpp"
 #include "sim/png_file.hpp"
 #include "sim/render_frames.hpp"
 
@@ -65,7 +66,7 @@ int run_filmstrip(const FilmstripOptions& opt) {
   if (!std::filesystem::is_directory(out.has_parent_path() ? out.parent_path() : "."))
     throw std::invalid_argument(opt.out + ": no such folder");
   const experiment::TrialFolder folder = experiment::read_trial_folder(opt.trial);
-  const sim::Scene scene = sim::Scene::load(experiment::scene_path(folder.config));
+  const sim::Scene scene = experiment::load_scene(folder.config);
   const experiment::Replay replay = experiment::replay_trial(scene, folder, kInterval);
   const experiment::TrialRecording& r = replay.recording;
   const std::vector<Moment> moments = opt.frames > 0 ? even_moments(r, opt.frames) : key_moments(r);

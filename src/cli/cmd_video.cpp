@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/trial_frames.hpp"
+#include "experiment/scene_source.hpp"
 #include "sim/render_video.hpp"
 
 namespace limbmpc::cli {
@@ -20,7 +21,7 @@ int run_video(const VideoCommandOptions& opt) {
   check_video_output(opt.out, opt.video);
   sim::find_ffmpeg();  // before minutes of work, not after
   const experiment::TrialFolder folder = experiment::read_trial_folder(opt.trial);
-  const sim::Scene scene = sim::Scene::load(experiment::scene_path(folder.config));
+  const sim::Scene scene = experiment::load_scene(folder.config);
   const experiment::Replay replay = experiment::replay_trial(scene, folder, opt.video.interval());
   CaptionContext caption{folder.id, {folder.config.protocol.goal[0], folder.config.protocol.goal[1]},
                          replay.recording.simulated_time, opt.video.speed};

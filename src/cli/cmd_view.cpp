@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/trial_frames.hpp"
+#include "experiment/scene_source.hpp"
 #include "sim/render_viewer.hpp"
 
 namespace limbmpc::cli {
@@ -22,7 +23,7 @@ struct ViewCommandOptions {
 int run_view(const ViewCommandOptions& opt) {
   const experiment::TrialFolder folder = experiment::read_trial_folder(opt.trial);
   sim::require_display();  // before the re-simulation, not after
-  const sim::Scene scene = sim::Scene::load(experiment::scene_path(folder.config));
+  const sim::Scene scene = experiment::load_scene(folder.config);
   const experiment::Replay replay = experiment::replay_trial(scene, folder, kInterval);
   const experiment::TrialRecording& r = replay.recording;
   std::cerr << "re-simulated " << folder.id << " (" << r.simulated_time << " s) in " << replay.wall_seconds

@@ -196,6 +196,20 @@ TEST(CliFilmstrip, FivePanelsThatDiffer) {
   EXPECT_EQ(entries(tmp.path()), 1u);
 }
 
+// A trial of a generated body (not the ragdoll's scene file) replays in its
+// own generated scene: video, filmstrip and view used to load the ragdoll.
+TEST(CliFilmstrip, AGeneratedBodysTrialReplaysInItsOwnScene) {
+  testing::TempDir tmp;
+  const auto trial_run = run_limbmpc("trial --set human.preset=female_p05 --set human.passive_moments=riener_edrich "
+                                     "--set 'protocol.goal=[0.35,0.0]' --set protocol.hold_time=1 --out " +
+                                     quoted(tmp / "trial"));
+  ASSERT_LE(trial_run.exit_code, 1) << trial_run.err;  // 0 or a failed trial: either is a trial to replay
+  const auto r = run_limbmpc("filmstrip " + quoted(tmp / "trial") + " --frames 2 --width 64 --height 48 --quality fast --out " +
+                             quoted(tmp / "strip.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(tmp / "strip.png"));
+}
+
 TEST(CliFilmstrip, EvenlySpacedFrames) {
   testing::TempDir tmp;
   const auto r = run_limbmpc("filmstrip " + quoted(trial()) + " --out " + quoted(tmp / "s.png") +
