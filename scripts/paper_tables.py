@@ -47,7 +47,7 @@ def main(out):
                      f"{fmt(row['sd_slip_cm'], 3)} | {fmt(row['mean_r2'], 4)} ± {fmt(row['sd_r2'], 4)} | "
                      f"{fmt(row['mean_max_force'], 2)} ± {fmt(row['sd_max_force'], 2)} | {fmt(row['max_max_force'], 2)} |")
     lines += ["", "## Every trial", "",
-              "| Trial | Success | Failure | Goal reached (s) | Held at goal (largest deviation, rad) | Start reached (s) | Held at start | T (s) | Slip (cm) | CoP shift (cm) | R² | Max force (N) | Soft steps |",
+              "| Trial | Success | Failure | Goal reached (s) | Held at goal (largest deviation, rad) | Start reached (s) | Held at start | T (s) | Max slip (cm) | CoP shift (cm) | R² | Max force (N) | Soft steps |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in trials:
         def cell(k, d):
