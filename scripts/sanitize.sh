@@ -41,7 +41,21 @@ else
   echo "LeakSanitizer does not work here (ptrace denied?): detect_leaks=0" >&2
 fi
 
-export ASAN_OPTIONS="detect_leaks=$leaks:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
+# Mesa's EGL loads its gallium driver (swrast_dri.so, llvmpipe) with dlopen
+# and unloads it at exit; what the driver's globals still pointed to then
+# looks leaked ("<unknown module>", 112 bytes in every rendering test).
+# Preloaded, the driver stays mapped and LeakSanitizer sees those pointers.
+# ASan must otherwise come first in the library list: verify_asan_link_order=0.
+# Only ctest's processes get it (not the compilers).
+dri=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+link_order=""
+preload=()
+if [ "$leaks" = 1 ] && [ -f "$dri" ]; then
+  preload=(env "LD_PRELOAD=$dri${LD_PRELOAD:+:$LD_PRELOAD}")
+  link_order=":verify_asan_link_order=0"
+  echo "ctest preloads $dri so that its globals stay visible to LeakSanitizer" >&2
+fi
+export ASAN_OPTIONS="detect_leaks=$leaks:halt_on_error=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1$link_order"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 
@@ -50,6 +64,6 @@ start=$(date +%s)
 nice -n 19 cmake --build build-asan -j"${LIMBMPC_JOBS:-$(nproc)}"
 built=$(date +%s)
 rc=0
-nice -n 19 ctest --test-dir build-asan --output-on-failure -j"${LIMBMPC_JOBS:-$(nproc)}" "$@" || rc=$?
+nice -n 19 "${preload[@]}" ctest --test-dir build-asan --output-on-failure -j"${LIMBMPC_JOBS:-$(nproc)}" "$@" || rc=$?
 echo "sanitize.sh: build $((built - start)) s, ctest $(($(date +%s) - built)) s, ctest exit $rc" >&2
 exit $rc
