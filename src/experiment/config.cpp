@@ -23,6 +23,7 @@ using yaml::Reader;
 void read_leg(Reader r, LegConfig& leg, const HumanConfig& human) {
   r.read("gravity", leg.gravity, Range::non_negative());
   if (!r.has("links")) leg.links = nominal_leg(human);
+  leg.links_given = r.has("links");
   if (r.has("links")) {
     leg.links.clear();
     for (Reader item : r.list_of_maps("links")) {
@@ -101,7 +102,9 @@ void read_model(Reader r, ModelConfig& model, const HumanConfig& human, const Le
   choices.insert(choices.begin(), "human");
   r.read_choice("passive_moments", passive, choices);
   model.passive_moments = passive == "human" ? human.passive_moments : *limb::parse_passive_model(passive);
+  model.passive_moments_given = passive != "human";
   model.passive_scale = human.passive_scale;
+  model.passive_scale_given = r.has("passive_scale");
   r.read("passive_scale", model.passive_scale, Range{0.0, 10.0});
   // The controller's leg is the world's scaled, and must be a leg too:
   // mass_scale 1e308 passed the range check and overflowed to an infinite mass.

@@ -21,6 +21,10 @@ namespace limbmpc::experiment {
 struct LegConfig {
   double gravity = 9.81;
   std::vector<limb::LinkParams> links = limb::paper_leg().links;
+  // Whether the config gave `links` (else they are the person's nominal leg).
+  // Not part of a trial's identity: a resolved sweep config leaves derived
+  // links out, so that options that change the person change the leg too.
+  bool links_given = false;
 };
 
 // One impedance-controlled paddle and the contact it makes with the leg.
@@ -41,6 +45,9 @@ struct ModelConfig {
   // of the simulated human (resolved when the config is read).
   limb::PassiveModelKind passive_moments = limb::PassiveModelKind::none;
   double passive_scale = 1.0;
+  // Whether the config gave them (else they follow human.*); see LegConfig.
+  bool passive_moments_given = false;
+  bool passive_scale_given = false;
 };
 
 // The MuJoCo scene and what the experiment sets in it from code.

@@ -53,7 +53,9 @@ std::string pair(double a, double b) {
 
 }  // namespace
 
-std::string dump_config(const Config& c) {
+namespace {
+
+std::string dump(const Config& c, bool derived) {
   std::ostringstream s;
   s << "scene:\n"
     << "  model: " << quote(c.scene.model) << "\n"
@@ -122,8 +124,10 @@ std::string dump_config(const Config& c) {
       << "  mass: " << n(h.mass) << "\n";
   s << "  passive_moments: " << limb::to_string(h.passive_moments) << "\n"
     << "  passive_scale: " << n(h.passive_scale) << "\n";
-  s << "leg:\n  gravity: " << n(c.leg.gravity) << "\n  links:\n";
-  for (const auto& l : c.leg.links)
+  s << "leg:\n  gravity: " << n(c.leg.gravity) << "\n";
+  const bool links = derived || c.leg.links_given;
+  s << (links ? "  links:\n" : "  # links: the person's nominal leg (human)\n");
+  for (const auto& l : links ? c.leg.links : std::vector<limb::LinkParams>{})
     s << "    - {name: " << quote(l.name) << ", length: " << n(l.length) << ", mass: " << n(l.mass)
       << ", radius: " << n(l.radius) << ", com_fraction: " << n(l.com_fraction) << "}\n";
   s << "paddles:\n";
@@ -134,10 +138,18 @@ std::string dump_config(const Config& c) {
     << "  gravity_form: " << limb::to_string(c.model.gravity_form) << "\n"
     << "  mass_scale: " << n(c.model.mass_scale) << "\n"
     << "  length_scale: " << n(c.model.length_scale) << "\n"
-    << "  passive_moments: " << limb::to_string(c.model.passive_moments) << "\n"
-    << "  passive_scale: " << n(c.model.passive_scale) << "\n";
+    << "  passive_moments: "
+    << (!derived && !c.model.passive_moments_given ? std::string("human") : limb::to_string(c.model.passive_moments))
+    << "\n";
+  if (derived || c.model.passive_scale_given) s << "  passive_scale: " << n(c.model.passive_scale) << "\n";
+  else s << "  # passive_scale: human.passive_scale\n";
   return s.str();
 }
+
+}  // namespace
+
+std::string dump_config(const Config& config) { return dump(config, true); }
+std::string dump_base_config(const Config& config) { return dump(config, false); }
 
 std::string file_digest(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -10,7 +10,12 @@
 
 namespace limbmpc::experiment {
 
+// Every key of the config, defaults included: a trial's identity.
 std::string dump_config(const Config& config);
+// The same as the base of a resolved sweep config: leg.links only where the
+// config gave them, since the sweep's options may change the person they are
+// derived from (human.*).
+std::string dump_base_config(const Config& config);
 
 // FNV-1a 64-bit of the text, as 16 hex digits.
 std::string hash_text(const std::string& text);

@@ -319,7 +319,7 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   YAML::Emitter e;
   e << (root.IsMap() && root["sweep"] ? root["sweep"] : YAML::Node(YAML::NodeType::Map));
   out.resolved = "# limbmpc resolved config: the base config with every default, then the sweep section.\n" +
-                 dump_config(base_config) + "sweep:\n";
+                 dump_base_config(base_config) + "sweep:\n";
   std::istringstream lines(e.c_str());
   for (std::string line; std::getline(lines, line);) out.resolved += "  " + line + "\n";
   out.hash = hash_text(everything);

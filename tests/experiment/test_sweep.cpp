@@ -65,6 +65,29 @@ TEST(Sweep, ExpandsIntoStableReadableIds) {
   EXPECT_NE(changed.hash, s.hash);
 }
 
+// The resolved config.yaml of a run folder expands to the same trials. Options
+// that change the person must still change the leg and h(q) derived from it:
+// the resolved base used to spell out the ragdoll's leg and h = 0, so a rerun
+// from config.yaml gave every body the ragdoll's controller model.
+TEST(Sweep, TheResolvedConfigExpandsToTheSameTrialsWhenOptionsChangeThePerson) {
+  const Sweep s = expand_sweep(LIMBMPC_SOURCE_DIR "/configs/population_bmi30.yaml", {});
+  const Sweep again = expand_sweep_text(s.resolved, "config.yaml", {});
+  ASSERT_EQ(again.trials.size(), s.trials.size());
+  for (std::size_t i = 0; i < s.trials.size(); ++i) {
+    EXPECT_EQ(again.trials[i].id, s.trials[i].id);
+    EXPECT_EQ(again.trials[i].hash, s.trials[i].hash) << s.trials[i].id;
+  }
+  EXPECT_EQ(again.hash, s.hash);
+  // A leg the config gives is kept as given.
+  const Sweep given = expand_sweep_text(
+      "leg: {links: [{name: thigh, length: 0.45, mass: 12, radius: 0.06}, {name: shank, length: 0.42, mass: 5, "
+      "radius: 0.05}]}\nsweep: {variations: [{name: b, options: [{name: p, set: {human.preset: male_p50}}]}]}\n",
+      "g.yaml", {});
+  const Sweep given_again = expand_sweep_text(given.resolved, "config.yaml", {});
+  EXPECT_EQ(given_again.trials[0].hash, given.trials[0].hash);
+  EXPECT_DOUBLE_EQ(given_again.trials[0].config.leg.links[0].length, 0.45);
+}
+
 // group_by a list: the rows of the table are the combinations, e.g. of goal
 // and controller, named in the list's order.
 TEST(Sweep, GroupByAListJoinsTheNamesInItsOrder) {
