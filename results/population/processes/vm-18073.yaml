@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: 0e09f36d3d464c341f65b684deaa5cc68586ab7e
+git_commit: 0665eafc4b5eb50af05a12cfcdcfde8d2186e051
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 32718
+pid: 18073
 threads: 2
 shard: 0/1
 sweep_hash: 4d246efa4b816972
 trials: 108
-started: 2026-12-15T03:22:06Z
-ended: 2026-12-15T03:23:28Z
+started: 2026-12-15T04:23:25Z
+ended: 2026-12-15T04:25:09Z
