@@ -67,7 +67,8 @@ for t in "${targets[@]}"; do
     "$work/corpus" "tests/fuzz/corpus/$t" "$work/seeds" >"$work/fuzz.log" 2>&1 || rc=$?
   cpu=$(tail -1 "$work/cpu.txt" | awk '{printf "%.0f", $1 + $2}')
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/fuzz.log" | tail -1)
-  cov=$(grep -o 'cov: [0-9]* ft: [0-9]*' "$work/fuzz.log" | tail -1)
+  # No coverage line when a seed fails at once; grep's status must not end the script.
+  cov=$(grep -o 'cov: [0-9]* ft: [0-9]*' "$work/fuzz.log" | tail -1 || true)
   line="$t: ${cpu} CPU-s, ${execs:-?} execs, ${cov:-no coverage line}"
   if [ "$rc" -ne 0 ]; then
     status=1
