@@ -9,8 +9,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/lib/packages.sh
 
-limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
-limbmpc_build build
+limbmpc_study_setup
 
 py=/usr/bin/python3
 out=results/ablations
@@ -34,6 +33,5 @@ end=$(date +%s)
   echo
   cat "$out/goals/table.md"
 } > "$out/ablations.md"
-echo "studies: $((end - start)) s wall on $(nproc) cores ($(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))" \
-  > "$out/wall_time.txt"
+limbmpc_write_wall_time "$out/wall_time.txt" studies $((end - start))
 cat "$out/ablations.md" "$out/wall_time.txt"

@@ -11,8 +11,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/lib/packages.sh
 
-limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
-limbmpc_build build
+limbmpc_study_setup
 
 py=/usr/bin/python3
 out=results/beyond
@@ -26,6 +25,5 @@ end=$(date +%s)
 "$py" scripts/plot_goal_map.py "$out/goal_map" "$out/goal_map" paper beyond
 "$py" scripts/paper_tables.py "$out"
 "$py" scripts/plot_fig4.py "$out/fig4.csv" "$out/fig4.png" "limbmpc beyond_paper: the paper's 25 goals"
-echo "studies: $((end - start)) s wall on $(nproc) cores ($(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))" \
-  > "$out/wall_time.txt"
+limbmpc_write_wall_time "$out/wall_time.txt" studies $((end - start))
 cat "$out/goal_map.md" "$out/table1.md" "$out/wall_time.txt"

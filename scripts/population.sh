@@ -7,8 +7,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/lib/packages.sh
 
-limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
-limbmpc_build build
+limbmpc_study_setup
 
 py=/usr/bin/python3
 for study in population population_bmi30; do
@@ -20,6 +19,5 @@ for study in population population_bmi30; do
   "$py" scripts/plot_population.py "$out"
   [ "$study" = population ] &&  # one trial of a woman's Goal 2, where the paddles' forces pass the discomfort level
     "$py" scripts/plot_trial.py "$out/trials/goal2-female_p50-healthy-h" "$out/goal2_female_p50.png"
-  echo "study: $((end - start)) s wall on $(nproc) cores ($(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))" \
-    > "$out/wall_time.txt"
+  limbmpc_write_wall_time "$out/wall_time.txt" study $((end - start))
 done

@@ -8,8 +8,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/lib/packages.sh
 
-limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
-limbmpc_build build
+limbmpc_study_setup
 
 # Debian's interpreter: python3-matplotlib installs for /usr/bin/python3, which
 # need not be the python3 first on PATH.
@@ -33,7 +32,6 @@ done
 build/limbmpc render --q 0.628,0.385 --out "$out/goal1_pose.png"
 build/limbmpc render --q 0.471,-0.443 --out "$out/goal2_pose.png"
 # Wall time apart from the tables: it depends on the machine.
-echo "studies: $((end - start)) s wall on $(nproc) cores ($(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))" \
-  > "$out/wall_time.txt"
+limbmpc_write_wall_time "$out/wall_time.txt" studies $((end - start))
 cat "$out/table1.md"
 cat "$out/wall_time.txt"

@@ -7,8 +7,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/lib/packages.sh
 
-limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
-limbmpc_build build
+limbmpc_study_setup
 
 py=/usr/bin/python3
 out=results/robustness
@@ -16,6 +15,5 @@ start=$(date +%s)
 build/limbmpc run configs/robustness.yaml --resume --out "$out"
 end=$(date +%s)
 "$py" scripts/plot_robustness.py "$out/table.csv" "$out/robustness.png"
-echo "study: $((end - start)) s wall on $(nproc) cores ($(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))" \
-  > "$out/wall_time.txt"
+limbmpc_write_wall_time "$out/wall_time.txt" study $((end - start))
 cat "$out/table.md" "$out/wall_time.txt"

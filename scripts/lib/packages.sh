@@ -48,3 +48,17 @@ limbmpc_build() {
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release
   cmake --build "$dir" -j"$(nproc)"
 }
+
+# The start of a study script: what it needs to build and plot, and a build.
+limbmpc_study_setup() {
+  limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
+  limbmpc_build build
+}
+
+# Writes FILE: "WHAT: SECONDS s wall on N cores (time, commit)", the
+# machine-dependent figure a study keeps apart from its tables.
+limbmpc_write_wall_time() {
+  local file=$1 what=$2 seconds=$3
+  echo "$what: $seconds s wall on $(nproc) cores ($(date -u +%Y-%m-%dT%H:%M:%SZ), commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown))" \
+    > "$file"
+}
