@@ -226,7 +226,7 @@ void read_controller(Reader r, ControllerConfig& c) {
   r.done();
 }
 
-void read_protocol(Reader r, ProtocolConfig& p) {
+void read_protocol(Reader r, ProtocolConfig& p, bool check_movement) {
   r.read("start", p.start, 2, Range{-3.2, 3.2});
   r.read("goal", p.goal, 2, Range{-3.2, 3.2});
   r.read("q_step", p.trajectory.q_step, Range{1e-4, 1.0});
@@ -240,11 +240,9 @@ void read_protocol(Reader r, ProtocolConfig& p) {
   r.read("clearance_margin", p.clearance_margin, Range{0.0, 0.2});
   r.read("skip_unreachable", p.skip_unreachable);
   r.done();
-  // T = max|goal - start| / speed: a goal at the start has no time allowed
-  // and no movement to judge.
-  if (std::max(std::abs(p.goal[0] - p.start[0]), std::abs(p.goal[1] - p.start[1])) <= p.trajectory.q_thresh_goal)
-    r.fail("goal", "is within q_thresh_goal (" + format_number(p.trajectory.q_thresh_goal) +
-                       " rad) of the start pose: no movement to judge (its allowed time T would be 0)");
+  // A config that is one trial must move the leg (T would be 0); the base
+  // of a sweep, a file laid over another or a stored trial need not.
+  if (check_movement && !movement_problem(p).empty()) r.fail("goal", movement_problem(p));
 }
 
 void read_sensing(Reader r, SensingConfig& s, int joints, int force_components) {
@@ -274,15 +272,26 @@ void read_metrics(Reader r, MetricsConfig& m) {
   r.done();
 }
 
-Config read_config(const YAML::Node& root, const std::string& name);
+Config read_config(const YAML::Node& root, const std::string& name, bool check_movement = true);
 
 }  // namespace
 
-Config read_config_node(const YAML::Node& root, const std::string& name) { return read_config(root, name); }
+Config read_config_node(const YAML::Node& root, const std::string& name, bool check_movement) {
+  return read_config(root, name, check_movement);
+}
+
+std::string movement_problem(const ProtocolConfig& p) {
+  // T = max|goal - start| / speed: a goal at the start has no time allowed
+  // and no movement to judge.
+  if (std::max(std::abs(p.goal[0] - p.start[0]), std::abs(p.goal[1] - p.start[1])) > p.trajectory.q_thresh_goal)
+    return "";
+  return "is within q_thresh_goal (" + format_number(p.trajectory.q_thresh_goal) +
+         " rad) of the start pose: no movement to judge (its allowed time T would be 0)";
+}
 
 namespace {
 
-Config read_config(const YAML::Node& root, const std::string& name) {
+Config read_config(const YAML::Node& root, const std::string& name, bool check_movement) {
   Config config;
   Reader top(root, name);
   read_scene(top.map("scene"), config.scene, name);
@@ -290,7 +299,7 @@ Config read_config(const YAML::Node& root, const std::string& name) {
   // Bias lists have one entry per angle and per force component of the
   // default leg (two links, two paddles): the world has no other today.
   read_sensing(top.map("sensing"), config.sensing, 2, 4);
-  read_protocol(top.map("protocol"), config.protocol);
+  read_protocol(top.map("protocol"), config.protocol, check_movement);
   read_metrics(top.map("metrics"), config.metrics);
   top.raw("sweep");  // expanded by experiment/sweep, not part of one trial's config
   read_human(top.map("human"), config.human, config.scene);
@@ -462,13 +471,20 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
 
 namespace {
 
-void flatten(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& out) {
+// `resolved` is the file read on its own: its scene.model, made absolute
+// against the file's folder, is what the override must say.
+void flatten(const YAML::Node& node, const std::string& prefix, const Config& resolved, std::vector<std::string>& out) {
+  // A key with no value (a section whose keys are all commented out) says
+  // nothing: it must not replace the other config's section.
+  if (node.IsNull()) return;
   if (node.IsMap()) {
-    for (const auto& kv : node) flatten(kv.second, prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar(), out);
+    for (const auto& kv : node)
+      flatten(kv.second, prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar(), resolved, out);
     return;
   }
   YAML::Emitter e;
-  e << YAML::Flow << node;
+  if (prefix == "scene.model") e << YAML::DoubleQuoted << resolved.scene.model;
+  else e << YAML::Flow << node;
   out.push_back(prefix + "=" + e.c_str());
 }
 
@@ -479,16 +495,18 @@ std::vector<std::string> overrides_from_file(const std::string& path) {
   if (root.IsMap() && root["sweep"])
     throw yaml::ConfigError(yaml::location(root["sweep"], path) + ": sweep: a file laid over a config (--with) cannot "
                             "have a sweep section");
-  read_config(root, path);  // its own errors, with its name and lines
+  // Its own errors, with its name and lines; it may set a start without a
+  // goal, which the config it is laid over then gives.
+  const Config resolved = read_config(root, path, /*check_movement=*/false);
   std::vector<std::string> out;
-  if (root.IsMap()) flatten(root, "", out);
+  if (root.IsMap()) flatten(root, "", resolved, out);
   return out;
 }
 
-Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+Config load_config(const std::string& path, const std::vector<std::string>& overrides, bool check_movement) {
   YAML::Node root = yaml::load_file(path);
   for (const auto& o : overrides) apply_override(root, o);
-  return read_config(root, path);
+  return read_config(root, path, check_movement);
 }
 
 Config parse_config(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {

@@ -114,12 +114,19 @@ struct Config {
 // `overrides` are "dotted.key=value" strings (value in YAML syntax, e.g.
 // protocol.goal=[0.5,0.1]), applied before validation and reported as
 // coming from --set.
-Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+// check_movement: refuse a goal within q_thresh_goal of the start (see
+// movement_problem); off for a sweep's base and for stored trials.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {},
+                   bool check_movement = true);
 Config parse_config(const std::string& text, const std::string& name,
                     const std::vector<std::string>& overrides = {});
 
 // Reads a YAML tree (already loaded, overrides applied); `name` labels errors.
-Config read_config_node(const YAML::Node& root, const std::string& name);
+Config read_config_node(const YAML::Node& root, const std::string& name, bool check_movement = true);
+
+// Why this protocol moves the leg nowhere (its goal within q_thresh_goal of
+// its start, so T = 0), or "" when it is a movement.
+std::string movement_problem(const ProtocolConfig& protocol);
 
 // Applies one override to a YAML tree; throws yaml::ConfigError if malformed.
 void apply_override(YAML::Node& root, const std::string& assignment);

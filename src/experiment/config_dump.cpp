@@ -118,7 +118,9 @@ std::string dump(const Config& c, bool derived) {
   const HumanConfig& h = c.human;
   s << "human:\n";
   if (!h.preset.empty()) s << "  preset: " << h.preset << "\n";
-  if (!h.is_paper_ragdoll())
+  // A named preset's size follows from its name: a resolved sweep base that
+  // spelled it out would turn an option's other preset into a custom body.
+  if (!h.is_paper_ragdoll() && (derived || h.preset.empty()))
     s << "  sex: " << limb::to_string(h.sex) << "\n"
       << "  stature: " << n(h.stature) << "\n"
       << "  mass: " << n(h.mass) << "\n";

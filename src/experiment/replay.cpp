@@ -121,7 +121,7 @@ TrialFolder read_trial_folder(const fs::path& dir) {
     f.id = f.summary["id"].get<std::string>();
   const std::string commit = stored_commit(f.summary);
   try {
-    f.config = load_config((dir / "trial.yaml").string());
+    f.config = load_config((dir / "trial.yaml").string(), {}, /*check_movement=*/false);  // as it was run
   } catch (const yaml::ConfigError& e) {
     throw TrialFolderError(std::string(e.what()) + " (is trial.yaml from another version of limbmpc? The trial was run at " +
                            commit + ")");

@@ -220,14 +220,8 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   for (const auto& s : sets) out.set_names.push_back(s.name);
   out.group_by = group_by;
   // The base config must be valid by itself (the sweep section aside).
-  const Config base_config = read_config_node(split(load()).first, name);
-  // A grid point at the start pose is no movement (its allowed time T would
-  // be 0); the grid leaves it out, as it leaves out hyperextended knees.
-  const ProtocolConfig& p = base_config.protocol;
-  std::erase_if(goals, [&p](const Goal& g) {
-    return g.from_grid && std::max(std::abs(g.thigh - p.start[0]), std::abs(g.shank - p.start[1])) <=
-                              p.trajectory.q_thresh_goal;
-  });
+  // Its own goal need not be a movement: the sweep's goals replace it.
+  const Config base_config = read_config_node(split(load()).first, name, /*check_movement=*/false);
   if (goals.empty())
     goals.push_back({goal_label(base_config.protocol.goal[0], base_config.protocol.goal[1]),
                      base_config.protocol.goal[0], base_config.protocol.goal[1]});
@@ -268,6 +262,12 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   std::vector<int> choice(sets.size(), 0);
   for (const Goal& g : goals) {
     std::fill(choice.begin(), choice.end(), 0);
+    // The next combination of options (last set fastest); false after the last.
+    const auto next_choice = [&] {
+      int k = static_cast<int>(sets.size()) - 1;
+      while (k >= 0 && ++choice[k] == static_cast<int>(sets[k].options.size())) choice[k--] = 0;
+      return k >= 0;
+    };
     for (;;) {
       TrialSpec t;
       t.index = static_cast<int>(out.trials.size());
@@ -291,15 +291,26 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
         throw yaml::ConfigError(name + ": sweep: trial id '" + t.id.substr(0, 40) + "...' has " + std::to_string(t.id.size()) +
                                 " characters, more than " + std::to_string(kMaxTrialIdLength) + ": shorten the goal or option names");
       try {
-        t.config = read_config_node(build(g, choice, false), name);
+        t.config = read_config_node(build(g, choice, false), name, /*check_movement=*/false);
       } catch (const yaml::ConfigError& quick) {
         try {
-          read_config_node(build(g, choice, true), name);
+          read_config_node(build(g, choice, true), name, false);
         } catch (const yaml::ConfigError& e) {
           throw yaml::ConfigError(std::string(e.what()) + " (in sweep trial " + t.id + ")");
         }
         throw std::logic_error(std::string("sweep: a cloned trial failed where its own parse did not: ") + quick.what());
       }
+      // A trial that would not move the leg (its goal at its own start, T = 0):
+      // a grid leaves it out, as it leaves out hyperextended knees; a goal
+      // named in the list is an error.
+      const std::string no_movement = movement_problem(t.config.protocol);
+      if (!no_movement.empty() && g.from_grid) {
+        ids.erase(t.id);
+        if (!next_choice()) break;
+        continue;
+      }
+      if (!no_movement.empty())
+        throw yaml::ConfigError(name + ": protocol.goal: " + no_movement + " (in sweep trial " + t.id + ")");
       t.config_text = dump_config(t.config);
       try {
         t.hash = hash_text(config_identity(t.config));
@@ -310,12 +321,12 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
         t.group += (t.group.empty() ? "" : "-") + (k < 0 ? g.name : t.labels[static_cast<std::size_t>(k)]);
       everything += t.id + "\n" + t.hash + "\n";
       out.trials.push_back(std::move(t));
-      // Next combination of options (last set fastest).
-      int k = static_cast<int>(sets.size()) - 1;
-      while (k >= 0 && ++choice[k] == static_cast<int>(sets[k].options.size())) choice[k--] = 0;
-      if (k < 0) break;
+      if (!next_choice()) break;
     }
   }
+  if (out.trials.empty())
+    throw yaml::ConfigError(yaml::location(sweep.node(), name) + ": sweep: no trial moves the leg (every goal of the "
+                            "grid is at its trial's start pose)");
   YAML::Emitter e;
   e << (root.IsMap() && root["sweep"] ? root["sweep"] : YAML::Node(YAML::NodeType::Map));
   out.resolved = "# limbmpc resolved config: the base config with every default, then the sweep section.\n" +

@@ -195,6 +195,24 @@ TEST(ConfigOverrides, WithLaysAFilesKeysOverTheBaseAndItsErrorsNameIt) {
   } catch (const yaml::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("sweep.yaml:2:3: sweep"), std::string::npos) << e.what();
   }
+  // A section with no value says nothing (it used to replace the other
+  // config's section with null, resetting it to the defaults).
+  const std::string empty = write("empty.yaml", "model:\n  # mass_scale: 2\ncontroller: {velocity_gain: ~}\n");
+  const Config kept = parse_config("model: {mass_scale: 1.15}\ncontroller: {velocity_gain: 4}\n", "base.yaml",
+                                   overrides_from_file(empty));
+  EXPECT_DOUBLE_EQ(kept.model.mass_scale, 1.15);
+  EXPECT_DOUBLE_EQ(kept.controller.mpc.velocity_gain, 4.0);
+  // A scene file named relative to the laid-over file is found beside it.
+  fs::copy_file(LIMBMPC_SOURCE_DIR "/models/supine_human.xml", dir / "scene.xml", fs::copy_options::overwrite_existing);
+  const std::string scene = write("scene.yaml", "scene: {model: scene.xml}\n");
+  EXPECT_EQ(fs::path(parse_config("", "<defaults>", overrides_from_file(scene)).scene.model), dir / "scene.xml");
+  // A file that sets only the start (its own goal would be no movement) is
+  // accepted: the config it is laid over gives the goal.
+  const std::string start = write("start.yaml", "protocol: {start: [0.628, 0.385]}\n");
+  EXPECT_NO_THROW(overrides_from_file(start));
+  std::vector<std::string> lower = overrides_from_file(start);
+  lower.push_back("protocol.goal=[0.2,-0.1]");
+  EXPECT_DOUBLE_EQ(parse_config("", "<defaults>", lower).protocol.goal[0], 0.2);
   fs::remove_all(dir);
 }
 

@@ -86,6 +86,15 @@ TEST(Sweep, TheResolvedConfigExpandsToTheSameTrialsWhenOptionsChangeThePerson) {
   const Sweep given_again = expand_sweep_text(given.resolved, "config.yaml", {});
   EXPECT_EQ(given_again.trials[0].hash, given.trials[0].hash);
   EXPECT_DOUBLE_EQ(given_again.trials[0].config.leg.links[0].length, 0.45);
+  // A base body named by its preset stays a preset, so an option's other preset is that body.
+  const Sweep bodies = expand_sweep_text(
+      "human: {preset: male_p50}\nsweep: {variations: [{name: b, options: [{name: m}, {name: f, set: {human.preset: "
+      "female_p50}}]}]}\n",
+      "h.yaml", {});
+  const Sweep bodies_again = expand_sweep_text(bodies.resolved, "config.yaml", {});
+  for (std::size_t i = 0; i < bodies.trials.size(); ++i)
+    EXPECT_EQ(bodies_again.trials[i].hash, bodies.trials[i].hash) << bodies.trials[i].id;
+  EXPECT_EQ(bodies_again.trials[1].config.human.preset, "female_p50");
 }
 
 // group_by a list: the rows of the table are the combinations, e.g. of goal
@@ -120,6 +129,21 @@ TEST(Sweep, GoalGridKeepsOnlyGoalsThatDoNotHyperextend) {
   ASSERT_EQ(around.trials.size(), 1u);
   EXPECT_EQ(around.trials[0].goal_thigh, 0.3);
   EXPECT_THROW(expand_sweep_text("sweep: {goals: [[0.2, -0.1]]}\n", "g.yaml", {}), yaml::ConfigError);
+  // Each trial is judged from its own start: a lowering study whose base
+  // starts at the default goal is fine, and an option's start moves which
+  // grid point is left out.
+  EXPECT_EQ(expand_sweep_text("protocol: {start: [0.628, 0.385]}\nsweep: {goals: [[0.2, -0.1]]}\n", "g.yaml", {})
+                .trials.size(),
+            1u);
+  const Sweep moved = expand_sweep_text(
+      "sweep:\n  goal_grid: {thigh: [0.2, 0.3], shank: [-0.1, 0.0]}\n  variations:\n    - name: s\n      options:\n"
+      "        - {name: a}\n        - {name: b, set: {protocol.start: [0.3, 0.0]}}\n",
+      "g.yaml", {});
+  std::vector<std::string> ids;
+  for (const auto& t : moved.trials) ids.push_back(t.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"t0.2_s-0.1-b", "t0.2_s0-a", "t0.2_s0-b", "t0.3_s-0.1-a", "t0.3_s-0.1-b",
+                                           "t0.3_s0-a"}));
+  for (std::size_t i = 0; i < moved.trials.size(); ++i) EXPECT_EQ(moved.trials[i].index, static_cast<int>(i));
 }
 
 TEST(Sweep, BrokenSweepsNameFileLineAndKey) {
