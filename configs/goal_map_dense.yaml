@@ -1,6 +1,7 @@
-# A dense goal map: 135 goals between the platform and the knee's
+# A dense goal map: 134 goals between the platform and the knee's
 # hyperextension line (thigh 0.1 to 1.0 rad in 0.1 rad steps, shank from
-# -0.8 rad in 0.1 rad steps up to 0.01 rad short of the thigh), each run with
+# -0.8 rad in 0.1 rad steps up to 0.01 rad short of the thigh; the start pose
+# (0.2, -0.1), no movement, is left out), each run with
 # the paper's controller and with beyond_paper's (configs/beyond_paper.yaml).
 # Goals the leg cannot reach are reported (reachable: false) and not run, for
 # both. scripts/goal_map.sh runs it into results/beyond/ and plots both maps.

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The ablation study (README "Controllers and ablations"). Builds, then runs
 # with every core, resumably (rerun to finish an interrupted run):
-#   results/ablations/table1/   configs/ablations.yaml: Table I's study, 7 controllers
-#   results/ablations/goals/    configs/ablations_goals.yaml: the 25 goals, 7 controllers
+#   results/ablations/table1/   configs/ablations.yaml: Table I's study, 8 controllers
+#   results/ablations/goals/    configs/ablations_goals.yaml: the 25 goals, 8 controllers
 # and writes results/ablations/ablations.md (both tables), goal_maps.{png,csv,md}
 # (one map per controller, goal by goal) and wall_time.txt.
 set -euo pipefail

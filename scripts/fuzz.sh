@@ -20,6 +20,9 @@ source scripts/lib/packages.sh
 merge=0
 if [ "${1:-}" = "--merge" ]; then merge=1; shift; fi
 seconds=${1:-60}
+case $seconds in
+  '' | *[!0-9]*) echo "fuzz.sh: SECONDS_PER_TARGET must be a whole number, got '$seconds'" >&2; exit 2 ;;
+esac
 [ $# -gt 0 ] && shift
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(config sweep qp)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Beyond the paper: the goal map (README "Beyond the paper"). Builds, then
 # runs with every core, resumably (rerun to finish an interrupted run):
-#   results/beyond/goal_map/   configs/goal_map_dense.yaml: 135 goals, the paper's
-#                              controller and beyond_paper's (270 trials)
+#   results/beyond/goal_map/   configs/goal_map_dense.yaml: 134 goals, the paper's
+#                              controller and beyond_paper's (268 trials)
 #   results/beyond/fig4/       the paper's 25 goals with configs/beyond_paper.yaml
 #   results/beyond/table1/     the paper's Table I study with configs/beyond_paper.yaml
 # and writes goal_map.{png,csv,md} (both maps side by side, goal by goal),

@@ -37,8 +37,9 @@ n=0; refused=0
 for f in tests/experiment/invalid_configs/*.yaml; do
   n=$((n + 1))
   expect=$(sed -n 's/^# expect: //p' "$f" | head -1)
-  err=$("$bin" run "$f" --out "$T/bad" 2>&1 >/dev/null); rc=$?
-  if [ $rc -eq 2 ] && [ ! -e "$T/bad" ] && grep -qF -- "$expect" <<<"$err" && grep -qE "[^ ]+\.yaml:[0-9]+:[0-9]+: " <<<"$err"; then
+  out_dir="$T/bad-$n"  # its own: one accepted by mistake must not taint the rest
+  err=$("$bin" run "$f" --out "$out_dir" 2>&1 >/dev/null); rc=$?
+  if [ $rc -eq 2 ] && [ ! -e "$out_dir" ] && grep -qF -- "$expect" <<<"$err" && grep -qE "[^ ]+\.yaml:[0-9]+:[0-9]+: " <<<"$err"; then
     refused=$((refused + 1))
   else
     echo "  not refused as expected: $f (exit $rc): $err" >> "$report"

@@ -14,8 +14,9 @@ LIMBMPC_BUILD_PACKAGES=(
 # The Slurm integration test, the GNU Parallel recipe, and limbmpc view's
 # test under a virtual X server (xvfb-run needs xauth, only recommended).
 LIMBMPC_TEST_PACKAGES=(slurmctld slurmd slurm-client munge parallel xvfb xauth)
-# scripts/fuzz.sh: clang's libFuzzer and sanitizer runtimes, llvm-symbolizer for the stacks.
-LIMBMPC_FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev llvm-14)
+# scripts/fuzz.sh: clang's libFuzzer and sanitizer runtimes, llvm-symbolizer for the stacks,
+# /usr/bin/time for each target's CPU time.
+LIMBMPC_FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev llvm-14 time)
 # Plots of the paper reproduction.
 LIMBMPC_PLOT_PACKAGES=(python3 python3-matplotlib python3-numpy)
 
