@@ -222,9 +222,12 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   // The base config must be valid by itself (the sweep section aside).
   // Its own goal need not be a movement: the sweep's goals replace it.
   const Config base_config = read_config_node(split(load()).first, name, /*check_movement=*/false);
-  if (goals.empty())
+  if (goals.empty()) {
+    // The base's own goal is the sweep's: refused, with its line, if it would not move the leg.
+    if (!movement_problem(base_config.protocol).empty()) read_config_node(split(load()).first, name);
     goals.push_back({goal_label(base_config.protocol.goal[0], base_config.protocol.goal[1]),
                      base_config.protocol.goal[0], base_config.protocol.goal[1]});
+  }
   double count = static_cast<double>(goals.size());
   for (const auto& s : sets) count *= static_cast<double>(s.options.size());
   if (count > kMaxTrials)
