@@ -46,8 +46,8 @@ TEST(NoAllocation, RepeatedActiveSetSolvesOfTheMpcQp) {
   EXPECT_EQ(counter.count(), 0);
 }
 
-TEST(NoAllocation, LinearisingTheLimb) {
-  const limb::LimbModel model(limb::paper_leg());
+// 100 linearisations along the thigh; the allocations counted while they ran.
+void expect_linearising_allocates_nothing(const limb::LimbModel& model) {
   limb::JointVector q(2);
   q << 0.3, -0.2;
   testing::CountAllocations counter;
@@ -59,6 +59,8 @@ TEST(NoAllocation, LinearisingTheLimb) {
   EXPECT_EQ(counter.count(), 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
+
+TEST(NoAllocation, LinearisingTheLimb) { expect_linearising_allocates_nothing(limb::LimbModel(limb::paper_leg())); }
 
 TEST(NoAllocation, TheOneKilohertzLoop) {
   const sim::Scene scene = sim::Scene::load(LIMBMPC_SOURCE_DIR "/models/supine_human.xml");
@@ -104,16 +106,7 @@ TEST(NoAllocation, LinearisingTheLimbWithPassiveMoments) {
       experiment::parse_config("human: {preset: female_p50, passive_moments: riener_edrich}\n", "alloc.yaml");
   const limb::LimbModel model(experiment::controller_limb(config));
   ASSERT_NE(model.params().passive, nullptr);
-  limb::JointVector q(2);
-  q << 0.3, -0.2;
-  testing::CountAllocations counter;
-  double sum = 0.0;
-  for (int i = 0; i < 100; ++i) {
-    q[0] += 1e-3;
-    sum += limb::linearise(model, q).dq_dxeq(0, 0);
-  }
-  EXPECT_EQ(counter.count(), 0);
-  EXPECT_TRUE(std::isfinite(sum));
+  expect_linearising_allocates_nothing(model);
 }
 
 // The second force source (passive joint moments) and a generated scene.
