@@ -327,11 +327,19 @@ TEST(Run, KilledSweepLeavesWholeTrialsAndResumesToTheSameSummary) {
           static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Kill -9 once at least one trial is complete but before the end.
+  // A trial is written in "<id>.partial-<host>-<pid>" and renamed to "<id>"
+  // once whole, so only entries without a scratch mark count as finished.
+  const auto is_scratch = [](const fs::path& p) {
+    const std::string name = p.filename().string();
+    return name.find(".partial-") != std::string::npos || name.find(".replaced-") != std::string::npos;
+  };
+  // Kill -9 once at least two trials are complete but before the end.
   for (int waited = 0; waited < 600; ++waited) {
     int done = 0;
+    std::error_code ec;  // the runner renames entries while we list them
     if (fs::exists(out + "/trials"))
-      for (const auto& e : fs::directory_iterator(out + "/trials")) done += fs::exists(e.path() / "summary.json");
+      for (auto it = fs::directory_iterator(out + "/trials", ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+        done += !is_scratch(it->path()) && fs::exists(it->path() / "summary.json");
     if (done >= 2) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
@@ -342,7 +350,7 @@ TEST(Run, KilledSweepLeavesWholeTrialsAndResumesToTheSameSummary) {
   int whole = 0;
   for (const auto& e : fs::directory_iterator(out + "/trials")) {
     const std::string name = e.path().filename().string();
-    if (name.find(".partial") != std::string::npos) continue;  // an interrupted trial: removed on resume
+    if (is_scratch(e.path())) continue;  // an interrupted trial: removed on resume
     EXPECT_TRUE(fs::exists(e.path() / "summary.json")) << name << " is not whole";
     ++whole;
   }
