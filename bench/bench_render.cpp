@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     v.shadow_size = p.shadow_size;
     sim::FrameRenderer renderer(scene.model(), width, height, v);
     sim::SceneView& view = renderer.view();
-    view.set_ghost(goal.data(), scene.ids().leg_visual_geoms, {0.55f, 0.75f, 1.0f, 0.3f});
+    view.set_ghost(goal.data(), scene.ids().limb_visual_geoms, {0.55f, 0.75f, 1.0f, 0.3f});
     sim::Overlay overlay;
     overlay.labels = "Time\nPhase\nThigh\nShank\nKnee\nThigh paddle\nShank paddle";
     overlay.values = "12.00 s of 30.00\nlift\n0.412 rad\n0.101 rad\n-0.311 rad\n85.2 N\n68.1 N";

@@ -56,7 +56,7 @@ limb::LimbParams simulated_leg_at(const experiment::Config& config, const std::v
   if (q.size() != 2) throw std::invalid_argument("--q needs 2 angles (thigh,shank) with --world, got " + std::to_string(q.size()));
   const sim::Scene scene = experiment::load_scene(config);
   sim::World world(scene, experiment::world_config(config));
-  world.set_leg_pose(q[0], q[1]);
+  world.set_limb_pose(q[0], q[1]);
   return experiment::simulated_leg(world);
 }
 

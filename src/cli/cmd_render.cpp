@@ -26,7 +26,7 @@ int run_render(const RenderCommandOptions& opt) {
   if (opt.q.size() != 2) throw std::invalid_argument("--q needs two angles (thigh,shank)");
   const sim::Scene scene = experiment::load_scene(config);
   sim::World world(scene, experiment::world_config(config));
-  world.set_leg_pose(opt.q[0], opt.q[1]);
+  world.set_limb_pose(opt.q[0], opt.q[1]);
   experiment::place_paddles(world);
   // Let the leg settle on the paddles so that contact forces are drawn.
   const int steps = static_cast<int>(opt.time / world.model()->opt.timestep + 0.5);
@@ -34,7 +34,7 @@ int run_render(const RenderCommandOptions& opt) {
   sim::RenderOptions render;
   render.width = opt.width;
   render.height = opt.height;
-  render.translucent_geoms = scene.ids().leg_visual_geoms;
+  render.translucent_geoms = scene.ids().limb_visual_geoms;
   sim::render_png(world.model(), world.data(), opt.out, render);
   std::cerr << "wrote " << opt.out << " (q = " << opt.q[0] << ", " << opt.q[1] << "; t = " << world.time() << " s)\n";
   return kExitOk;

@@ -98,12 +98,12 @@ sim::ViewOptions view_options(const Look& look, int height) {
 void prepare_view(sim::SceneView& view, const Look& look, const sim::Scene& scene, const experiment::Config& config,
                   const experiment::TrialRecording& recording, const std::vector<std::size_t>& shown, double aspect) {
   const std::vector<double> goal = experiment::goal_qpos(scene, config);
-  view.set_ghost(goal.data(), scene.ids().leg_visual_geoms, kGhost);
+  view.set_ghost(goal.data(), scene.ids().limb_visual_geoms, kGhost);
   if (look.view != "leg") return;
   std::vector<const mjtNum*> states = {goal.data()};
   for (std::size_t k : shown) states.push_back(recording.qpos_at(k));
   // The leg alone: the goal pose has its paddles parked far below.
-  view.frame_geoms(states, scene.ids().leg_visual_geoms, aspect);
+  view.frame_geoms(states, scene.ids().limb_visual_geoms, aspect);
 }
 
 void add_video_options(CLI::App* sub, VideoSettings& s) {

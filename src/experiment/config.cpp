@@ -20,9 +20,9 @@ namespace {
 using yaml::Range;
 using yaml::Reader;
 
-void read_leg(Reader r, LegConfig& leg, const HumanConfig& human) {
+void read_leg(Reader r, LegConfig& leg, const HumanConfig& human, const std::string& limb) {
   r.read("gravity", leg.gravity, Range::non_negative());
-  if (!r.has("links")) leg.links = nominal_leg(human);
+  if (!r.has("links")) leg.links = nominal_links(human, limb);
   leg.links_given = r.has("links");
   if (r.has("links")) {
     leg.links.clear();
@@ -199,7 +199,7 @@ void read_pair(Reader& r, const std::string& key, std::pair<double, double>& val
   value = {v[0], v[1]};
 }
 
-void read_controller(Reader r, ControllerConfig& c) {
+void read_controller(Reader r, ControllerConfig& c, const sim::LimbDescription& limb) {
   r.read_choice("type", c.type, mpc::controller_names());
   r.read("rate_hz", c.rate_hz, Range{0.1, 1000.0});
   Reader w = r.map("weights");
@@ -208,8 +208,8 @@ void read_controller(Reader r, ControllerConfig& c) {
   w.read("gamma", c.mpc.weights.gamma, Range::non_negative());
   w.done();
   Reader l = r.map("limits");
-  read_pair(l, "hip", c.mpc.limits.joint[0]);
-  read_pair(l, "knee", c.mpc.limits.joint[1]);
+  read_pair(l, limb.joint_names[0], c.mpc.limits.joint[0]);
+  read_pair(l, limb.joint_names[1], c.mpc.limits.joint[1]);
   l.read("step", c.mpc.limits.step, Range::positive());
   l.read("mu", c.mpc.limits.mu, Range::non_negative());
   l.read("f_break", c.mpc.limits.f_break, Range::non_negative());
@@ -294,8 +294,18 @@ namespace {
 Config read_config(const YAML::Node& root, const std::string& name, bool check_movement) {
   Config config;
   Reader top(root, name);
+  top.read("limb", config.limb);
+  if (sim::find_limb(config.limb) == nullptr)
+    top.fail("limb", "'" + config.limb + "' is not a limb limbmpc knows (" + sim::limb_names() + ")");
+  {
+    LimbDefaults d = limb_defaults(config.limb);
+    config.paddles = d.paddles;
+    config.protocol.start = d.start;
+    config.protocol.goal = d.goal;
+    config.controller.mpc.limits.joint = d.joint_limits;
+  }
   read_scene(top.map("scene"), config.scene, name);
-  read_controller(top.map("controller"), config.controller);
+  read_controller(top.map("controller"), config.controller, limb_description(config));
   // Bias lists have one entry per angle and per force component of the
   // default leg (two links, two paddles): the world has no other today.
   read_sensing(top.map("sensing"), config.sensing, 2, 4);
@@ -303,10 +313,19 @@ Config read_config(const YAML::Node& root, const std::string& name, bool check_m
   read_metrics(top.map("metrics"), config.metrics);
   top.raw("sweep");  // expanded by experiment/sweep, not part of one trial's config
   read_human(top.map("human"), config.human, config.scene);
-  read_leg(top.map("leg"), config.leg, config.human);
+  read_leg(top.map("leg"), config.leg, config.human, config.limb);
   read_paddles(top, config.leg, config.paddles);
   read_model(top.map("model"), config.model, config.human, config.leg);
   top.done();
+  // The passive models are of the leg's hip, knee and ankle: a limb without
+  // a distal hinge (the arm) has none.
+  if (limb_description(config).distal_joint.empty())
+    for (const auto& [section, kind] : {std::pair{"human", config.human.passive_moments},
+                                        std::pair{"model", config.model.passive_moments}})
+      if (kind != limb::PassiveModelKind::none)
+        Reader(root[section], name, section)
+            .fail("passive_moments", "models the leg's hip, knee and ankle; the " + config.limb +
+                                         " has no passive moment model (use none)");
   // Every check above should make these hold; if one is missing, the error
   // still names the file rather than surfacing when a trial starts.
   try {
@@ -354,7 +373,29 @@ double allowed_time(const ProtocolConfig& p) {
 }
 
 std::string scene_path(const Config& config) {
-  return config.scene.model.empty() ? sim::default_scene_path() : config.scene.model;
+  return config.scene.model.empty() ? sim::default_scene_path(limb_description(config)) : config.scene.model;
+}
+
+const sim::LimbDescription& limb_description(const Config& config) {
+  const sim::LimbDescription* d = sim::find_limb(config.limb);
+  if (d == nullptr) throw std::invalid_argument("limb '" + config.limb + "' is not one of " + sim::limb_names());
+  return *d;
+}
+
+LimbDefaults limb_defaults(const std::string& limb) {
+  if (limb == sim::right_arm().name)
+    // Mid-segment paddles (the arm scene's ellipsoid centres) and an arm
+    // lifted just clear of the platform, elbow a little flexed.
+    // The MPC's joint limits: the scene's (AAOS normal ranges), the elbow
+    // kept 0.01 rad from full extension as the paper keeps the knee.
+    return {{{"upper_arm", 0.145, 1000.0, 600.0}, {"forearm", 0.13, 1000.0, 600.0}},
+            {0.15, 0.35},
+            {0.6, 1.0},
+            {{-1.047, 3.142}, {0.01, 2.618}}};
+  return {{{"thigh", 0.2, 1000.0, 600.0}, {"shank", 0.198, 1000.0, 600.0}},
+          {0.2, -0.1},
+          {0.628, 0.385},
+          {{-0.785, 2.051}, {-1.824, -0.01}}};
 }
 
 YAML::Node without_positions(const YAML::Node& n) {

@@ -12,6 +12,7 @@
 #include "limb/limb_params.hpp"
 #include "mpc/controller.hpp"
 #include "mpc/trajectory.hpp"
+#include "sim/limb_description.hpp"
 #include "sim/sensing_stage.hpp"
 
 namespace limbmpc::experiment {
@@ -97,6 +98,10 @@ struct MetricsConfig {
 using SensingConfig = sim::SensingParams;
 
 struct Config {
+  // Which limb the robot moves: "right_leg" (the paper) or "right_arm"
+  // (sim/limb_description.hpp). It chooses the built-in scene, the
+  // controller's nominal links and the defaults of paddles and protocol.
+  std::string limb = "right_leg";
   SceneConfig scene;
   HumanConfig human;
   ControllerConfig controller;
@@ -141,8 +146,22 @@ std::vector<std::string> overrides_from_file(const std::string& path);
 // their file positions). Errors in the path start with `origin`.
 void set_override(YAML::Node& root, const std::string& path, const YAML::Node& value, const std::string& origin);
 
-// The scene file to load (the built-in one when scene.model is empty).
+// The scene file to load (the limb's built-in one when scene.model is empty).
 std::string scene_path(const Config& config);
+
+// The limb's description (sim::find_limb(config.limb), never null for a
+// config that was read).
+const sim::LimbDescription& limb_description(const Config& config);
+
+// What a limb's config starts from when the file does not say: its paddles
+// and its start and goal poses (the leg's are the paper's; the arm's are
+// limbmpc's, configs/README.md).
+struct LimbDefaults {
+  std::vector<PaddleConfig> paddles;
+  std::vector<double> start, goal;
+  std::vector<std::pair<double, double>> joint_limits;  // the MPC's (Eq. 10), on relative angles
+};
+LimbDefaults limb_defaults(const std::string& limb);
 
 // The leg as it really is (world) and as the controller believes it is.
 limb::LimbParams world_limb(const Config& config);

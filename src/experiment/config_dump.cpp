@@ -57,6 +57,9 @@ namespace {
 
 std::string dump(const Config& c, bool derived) {
   std::ostringstream s;
+  // Only a limb other than the paper's is written: a leg config's text (and
+  // so its hash and trial ids) is what it was before limbs had a name.
+  if (c.limb != sim::right_leg().name) s << "limb: " << c.limb << "\n";
   s << "scene:\n"
     << "  model: " << quote(c.scene.model) << "\n"
     << "  timestep: " << n(c.scene.timestep) << "\n"
@@ -68,8 +71,8 @@ std::string dump(const Config& c, bool derived) {
     << "  rate_hz: " << n(c.controller.rate_hz) << "\n"
     << "  weights: {alpha: " << n(m.weights.alpha) << ", beta: " << n(m.weights.beta) << ", gamma: " << n(m.weights.gamma) << "}\n"
     << "  limits:\n"
-    << "    hip: " << pair(m.limits.joint[0].first, m.limits.joint[0].second) << "\n"
-    << "    knee: " << pair(m.limits.joint[1].first, m.limits.joint[1].second) << "\n"
+    << "    " << limb_description(c).joint_names[0] << ": " << pair(m.limits.joint[0].first, m.limits.joint[0].second) << "\n"
+    << "    " << limb_description(c).joint_names[1] << ": " << pair(m.limits.joint[1].first, m.limits.joint[1].second) << "\n"
     << "    step: " << n(m.limits.step) << "\n"
     << "    mu: " << n(m.limits.mu) << "\n"
     << "    f_break: " << n(m.limits.f_break) << "\n"

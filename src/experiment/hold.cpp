@@ -9,7 +9,7 @@ namespace limbmpc::experiment {
 
 HoldResult hold_pose(const sim::Scene& scene, const Config& config, const HoldOptions& o) {
   sim::World world(scene, world_config(config));
-  world.set_leg_pose(o.thigh, o.shank);
+  world.set_limb_pose(o.thigh, o.shank);
   const Placement placed = place_paddles(world);
   limb::JointVector pose(2);
   pose << o.thigh, o.shank;

@@ -22,6 +22,27 @@ std::vector<limb::LinkParams> nominal_leg(const HumanConfig& human) {
   };
 }
 
+std::vector<limb::LinkParams> nominal_arm(const HumanConfig& human) {
+  if (human.is_paper_ragdoll()) {
+    // models/supine_human_arm.xml: hand centre 0.07 m beyond the wrist.
+    constexpr double forearm = 1.4, hand = 0.5, length = 0.26;
+    const double com = (forearm * 0.13 + hand * (length + 0.07)) / (forearm + hand);
+    return {{"upper_arm", 0.29, 2.35, 0.5, 0.045}, {"forearm", length, forearm + hand, com / length, 0.038}};
+  }
+  const limb::BodySegments b = body_segments(human);
+  const sim::ArmShapeScale shape = sim::arm_shape_scale(b);
+  const double fa = b.forearm.length;
+  const double com = (b.forearm.mass * b.forearm.com() + b.hand.mass * (fa + b.hand.com())) / (b.forearm.mass + b.hand.mass);
+  return {
+      {"upper_arm", b.upper_arm.length, b.upper_arm.mass, b.upper_arm.com_fraction, 0.045 * shape.upper_arm},
+      {"forearm", fa, b.forearm.mass + b.hand.mass, com / fa, 0.038 * shape.forearm},
+  };
+}
+
+std::vector<limb::LinkParams> nominal_links(const HumanConfig& human, const std::string& limb) {
+  return limb == sim::right_arm().name ? nominal_arm(human) : nominal_leg(human);
+}
+
 std::shared_ptr<const limb::LegPassiveModel> world_passive(const HumanConfig& human) {
   return limb::make_leg_passive(human.passive_moments, human.passive_scale);
 }

@@ -43,6 +43,16 @@ limb::BodySegments body_segments(const HumanConfig& human);
 // contact radii the paper's scaled with the generated leg's cross-section.
 std::vector<limb::LinkParams> nominal_leg(const HumanConfig& human);
 
+// The person's right arm the same way: the upper arm, and the forearm with
+// the hand's mass lumped in where the two's centre of mass is (the hand is
+// welded to the forearm in the scene). For paper_ragdoll, its segments:
+// upper arm 2.35 kg over 0.29 m, forearm 1.4 kg and hand 0.5 kg over 0.26 m.
+// Contact radii: the arm scene's ellipsoids at mid-segment.
+std::vector<limb::LinkParams> nominal_arm(const HumanConfig& human);
+
+// nominal_leg or nominal_arm, by the config's limb name.
+std::vector<limb::LinkParams> nominal_links(const HumanConfig& human, const std::string& limb);
+
 // The passive joint moments the world applies; null for none.
 std::shared_ptr<const limb::LegPassiveModel> world_passive(const HumanConfig& human);
 

@@ -21,9 +21,9 @@ limb::LimbParams simulated_leg(sim::World& world) {
   limb::LimbParams p;
   p.gravity = config.gravity;
   p.gravity_form = limb::GravityForm::energy_gradient;
-  const int bodies[2] = {ids.thigh, ids.shin};
-  const int next[2] = {ids.shin, ids.foot};
-  const char* names[2] = {"thigh", "shank"};
+  const int bodies[2] = {ids.links[0], ids.links[1]};
+  const int next[2] = {ids.links[1], ids.distal};
+  const std::array<std::string, 2>& names = ids.limb->link_names;
   for (int k = 0; k < 2; ++k) {
     limb::LinkParams link;
     link.name = names[k];
@@ -48,7 +48,7 @@ limb::LimbParams simulated_leg(sim::World& world) {
     // Against the leg's collision shapes only: the visual ones are not what
     // the paddle will touch.
     double distance = -1.0;
-    for (const int g : ids.leg_geoms) {
+    for (const int g : ids.limb_geoms) {
       const double hit = mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g, pnt, vec,
                                      m->geom_type[g]);
       if (hit >= 0.0 && (distance < 0.0 || hit < distance)) distance = hit;
@@ -78,7 +78,7 @@ Placement place_paddles(sim::World& world) {
   out.hip = world.hip_position();
   const limb::LimbModel leg(out.true_leg);
   limb::JointVector q(2);
-  q << sim::link_angle(d, ids.thigh), sim::link_angle(d, ids.shin);
+  q << sim::link_angle(d, ids.links[0]), sim::link_angle(d, ids.links[1]);
   out.predicted_force = limb::normal_holding_force(leg, q);
   const limb::ContactVector points = leg.contact_points(q);
   const limb::ContactVector normals = leg.contact_normals(q);

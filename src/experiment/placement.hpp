@@ -28,7 +28,7 @@ struct Placement {
 // Places each paddle against the leg's underside at its distance along the
 // link, aligned with the link, and sets its equilibrium so that the
 // impedance force holds the leg there (normal forces only, from the planar
-// model of the simulated leg). Call after World::set_leg_pose.
+// model of the simulated leg). Call after World::set_limb_pose.
 Placement place_paddles(sim::World& world);
 
 }  // namespace limbmpc::experiment

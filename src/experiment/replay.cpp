@@ -174,7 +174,7 @@ Replay replay_trial(const sim::Scene& scene, const TrialFolder& folder, double i
 
 std::vector<double> goal_qpos(const sim::Scene& scene, const Config& config) {
   sim::World world(scene, world_config(config));
-  world.set_leg_pose(config.protocol.goal[0], config.protocol.goal[1]);
+  world.set_limb_pose(config.protocol.goal[0], config.protocol.goal[1]);
   const mjModel* m = world.model();
   return {world.data()->qpos, world.data()->qpos + m->nq};
 }

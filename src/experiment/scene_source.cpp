@@ -13,6 +13,7 @@ namespace limbmpc::experiment {
 
 SceneSource scene_source(const Config& config) {
   SceneSource s;
+  s.limb = &limb_description(config);
   if (config.human.is_paper_ragdoll()) {
     s.path = scene_path(config);
     std::ifstream in(s.path, std::ios::binary);
@@ -23,8 +24,9 @@ SceneSource scene_source(const Config& config) {
     s.label = s.path;
   } else {
     const HumanConfig& h = config.human;
-    s.text = sim::human_scene_mjcf(body_segments(h));
-    s.label = std::string("generated scene (") + limb::to_string(h.sex) + ", " + format_number(h.stature) + " m, " +
+    s.text = sim::human_scene_mjcf(body_segments(h), *s.limb);
+    s.label = std::string("generated scene (") + (s.limb == &sim::right_leg() ? "" : s.limb->name + ", ") +
+              limb::to_string(h.sex) + ", " + format_number(h.stature) + " m, " +
               format_number(h.mass) + " kg)";
   }
   s.digest = hash_text(s.text);
@@ -32,7 +34,8 @@ SceneSource scene_source(const Config& config) {
 }
 
 sim::Scene load_scene(const SceneSource& source) {
-  return source.generated() ? sim::Scene::from_text(source.text, source.label) : sim::Scene::load(source.path);
+  return source.generated() ? sim::Scene::from_text(source.text, source.label, *source.limb)
+                            : sim::Scene::load(source.path, *source.limb);
 }
 
 sim::Scene load_scene(const Config& config) { return load_scene(scene_source(config)); }

@@ -16,6 +16,7 @@ struct SceneSource {
   std::string text;    // the MJCF text (the file's bytes, or the generated text)
   std::string digest;  // hash_text(text)
   std::string label;   // for messages: the path, or "generated scene (<body>)"
+  const sim::LimbDescription* limb = &sim::right_leg();  // the limb the scene is read for
   bool generated() const { return path.empty(); }
 };
 

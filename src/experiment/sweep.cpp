@@ -151,6 +151,10 @@ std::vector<VariationSet> read_variations(Reader& sweep) {
           const std::string& key = kv.first.Scalar();
           if (key == "protocol.goal" || key.rfind("protocol.goal[", 0) == 0)
             o.fail_node(kv.first, "set." + key, "goals are set by sweep.goals and sweep.goal_grid");
+          if (key == "limb")
+            o.fail_node(kv.first, "set.limb",
+                        "a sweep's trials move one limb (its goals, paddles and tables are that limb's): "
+                        "make one sweep per limb");
         }
       }
       o.done();

@@ -80,7 +80,7 @@ class TrialRunner {
       }
     }
 
-    world_.set_leg_pose(start[0], start[1]);
+    world_.set_limb_pose(start[0], start[1]);
     const Placement placement = place_paddles(world_);
     for (double t = 0.0; t < config_.protocol.settle_time; t += world_.model()->opt.timestep) step();
     if (world_.faulted()) {
@@ -113,6 +113,7 @@ class TrialRunner {
     // the true state; the stage starts here, its delay line full of now.
     if (sensed_on_) sensing_.reset(reading_);
     out.sensed = sensed_on_;
+    out.link_names = world_.scene().ids().limb->link_names;
     const std::unique_ptr<mpc::LimbController> made = mpc::make_controller(
         config_.controller.type, mpc::ControllerContext{model_.params(), config_.controller.mpc, hooks_.qp_record});
     mpc::LimbController& controller = *made;
@@ -182,7 +183,7 @@ class TrialRunner {
       if (reading_.paddles[i].contacts > 0) no_contact_since_[i] = -1.0;
       else if (no_contact_since_[i] < 0.0) no_contact_since_[i] = world_.time();
       if (no_contact_since_[i] >= 0.0 && world_.time() - no_contact_since_[i] > config_.metrics.lost_contact_time) {
-        out.metrics.failure = std::string("lost contact (") + (i == 0 ? "thigh" : "shank") + " paddle)";
+        out.metrics.failure = "lost contact (" + world_.scene().ids().limb->link_names[i] + " paddle)";
         return false;
       }
     }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,7 @@ struct TrialTiming {
 };
 
 struct TrialResult {
+  std::array<std::string, 2> link_names = {"thigh", "shank"};  // the limb's (columns, keys)
   std::vector<std::string> diagnostic_names;  // the controller's steps.csv columns
   bool sensed = false;                         // a sensing stage ran: steps.csv has its columns
   std::vector<StepRecord> steps;

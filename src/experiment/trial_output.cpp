@@ -37,15 +37,17 @@ std::string steps_csv_text(const TrialResult& trial) {
   std::ostringstream s;
   // The controller's diagnostics sit between its step kind and the slip
   // columns; a sensing stage's columns come last.
-  s << "time,phase,waypoint,q_thigh,q_shank,qdes_thigh,qdes_shank,"
-       "xeq_thigh_x,xeq_thigh_z,xeq_shank_x,xeq_shank_z,"
-       "paddle_thigh_x,paddle_thigh_z,paddle_shank_x,paddle_shank_z,"
-       "f_thigh_x,f_thigh_z,f_shank_x,f_shank_z,fn_thigh,fn_shank,ft_thigh,ft_shank,"
-       "qpred_thigh,qpred_shank,fpred_thigh_x,fpred_thigh_z,fpred_shank_x,fpred_shank_z,step";
+  const std::string a = trial.link_names[0], b = trial.link_names[1];
+  // Per link ("q_thigh,q_shank") and per link and axis ("f_thigh_x,...").
+  const auto links = [&](const std::string& prefix) { return "," + prefix + a + "," + prefix + b; };
+  const auto axes = [&](const std::string& prefix) {
+    return "," + prefix + a + "_x," + prefix + a + "_z," + prefix + b + "_x," + prefix + b + "_z";
+  };
+  s << "time,phase,waypoint" << links("q_") << links("qdes_") << axes("xeq_") << axes("paddle_") << axes("f_")
+    << links("fn_") << links("ft_") << links("qpred_") << axes("fpred_") << ",step";
   for (const std::string& name : trial.diagnostic_names) s << ',' << name;
-  s << ",slip_thigh,slip_shank,contact_shift_thigh,contact_shift_shank,platform";
-  if (trial.sensed)
-    s << ",sensed_q_thigh,sensed_q_shank,sensed_f_thigh_x,sensed_f_thigh_z,sensed_f_shank_x,sensed_f_shank_z";
+  s << links("slip_") << links("contact_shift_") << ",platform";
+  if (trial.sensed) s << links("sensed_q_") << axes("sensed_f_");
   s << '\n';
   for (const StepRecord& r : trial.steps) {
     s << format_number(r.time) << ',' << to_string(r.phase) << ',' << r.waypoint;
@@ -115,10 +117,10 @@ Json summary_json(const TrialResult& trial, const TrialMeta& meta) {
   j["mean_slip_cm"] = json_number(m.mean_slip_cm);
   j["max_slip_cm"] = json_number(m.max_slip_cm);
   j["max_contact_shift_cm"] = json_number(m.max_contact_shift_cm);
-  j["r2_lift_thigh"] = json_number(m.r2[0][0]);
-  j["r2_lift_shank"] = json_number(m.r2[0][1]);
-  j["r2_lower_thigh"] = json_number(m.r2[1][0]);
-  j["r2_lower_shank"] = json_number(m.r2[1][1]);
+  j["r2_lift_" + trial.link_names[0]] = json_number(m.r2[0][0]);
+  j["r2_lift_" + trial.link_names[1]] = json_number(m.r2[0][1]);
+  j["r2_lower_" + trial.link_names[0]] = json_number(m.r2[1][0]);
+  j["r2_lower_" + trial.link_names[1]] = json_number(m.r2[1][1]);
   j["mean_r2"] = json_number(m.mean_r2);
   j["max_force"] = json_number(m.max_force);
   j["platform_contact"] = m.platform_contact;

@@ -25,7 +25,7 @@ ClearanceProbe::ClearanceProbe(const Scene& scene, double range) : scene_(scene)
   // Only leg-platform pairs, each reported within the range: a wide margin
   // on the leg's and the platform's geoms, and every other geom silenced.
   for (int g = 0; g < m->ngeom; ++g) {
-    if (ids.is_leg_geom[g] || ids.is_platform_geom[g]) {
+    if (ids.is_limb_geom[g] || ids.is_platform_geom[g]) {
       m->geom_margin[g] = range;
     } else {
       m->geom_contype[g] = 0;
@@ -44,23 +44,25 @@ const std::string& ClearanceProbe::geom_name(int geom) const {
   return geom >= 0 && geom < static_cast<int>(names_.size()) ? names_[geom] : none;
 }
 
-Clearance ClearanceProbe::at(double thigh, double shank) {
+Clearance ClearanceProbe::at(double q0, double q1) {
   const SceneIds& ids = scene_.ids();
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   mj_resetData(m, d);
-  d->qpos[ids.hip_qpos] = thigh;
-  d->qpos[ids.knee_qpos] = shank - thigh;
+  d->qpos[ids.joint_qpos[0]] = q0;
+  d->qpos[ids.joint_qpos[1]] = q1 - q0;
   for (const PaddleIds& p : ids.paddles) d->qpos[p.qpos_z] = -1.0;
   Forward f{m, d};
   guarded_call(forward_call, &f);
-  const double* range = m->jnt_range + 2 * ids.ankle;
-  d->qpos[ids.ankle_qpos] = d->qfrc_bias[m->jnt_dofadr[ids.ankle]] > 0.0 ? range[0] : range[1];
-  guarded_call(forward_call, &f);
+  if (ids.distal_joint >= 0) {
+    const double* range = m->jnt_range + 2 * ids.distal_joint;
+    d->qpos[ids.distal_qpos] = d->qfrc_bias[m->jnt_dofadr[ids.distal_joint]] > 0.0 ? range[0] : range[1];
+    guarded_call(forward_call, &f);
+  }
   Clearance out{range_, -1};
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    const int leg = ids.is_leg_geom[con.geom1] ? con.geom1 : ids.is_leg_geom[con.geom2] ? con.geom2 : -1;
+    const int leg = ids.is_limb_geom[con.geom1] ? con.geom1 : ids.is_limb_geom[con.geom2] ? con.geom2 : -1;
     if (leg < 0 || con.dist >= out.distance) continue;
     out.distance = con.dist;
     out.leg_geom = leg;

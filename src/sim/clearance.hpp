@@ -23,7 +23,7 @@ class ClearanceProbe {
   explicit ClearanceProbe(const Scene& scene, double range = 0.25);
 
   // The leg at absolute angles (thigh, shank), the pelvis at rest, the foot
-  // at the ankle limit gravity takes it to (as World::set_leg_pose).
+  // at the ankle limit gravity takes it to (as World::set_limb_pose).
   Clearance at(double thigh, double shank);
   const std::string& geom_name(int geom) const;
 

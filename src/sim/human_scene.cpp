@@ -82,16 +82,19 @@ std::string inertial_x(const limb::Segment& seg, double com_x) {
          vec(seg.inertia_longitudinal(), seg.inertia_transverse(), seg.inertia_sagittal()) + "\"/>";
 }
 
-void leg(std::ostringstream& x, const Layout& l, bool right) {
+// A leg; `right` makes it the articulated one the robot lifts, else it is
+// welded to the pelvis and tilted to rest on its heel (`side` names it).
+void leg(std::ostringstream& x, const Layout& l, bool right, const std::string& welded_side = "l_") {
   const limb::BodySegments& b = l.b;
-  const std::string side = right ? "r_" : "l_";
+  const std::string side = right ? "r_" : welded_side;
+  const double y_sign = side == "r_" ? -1.0 : 1.0;
   const std::string in = "      ";
   const std::string thigh_size = vec(0.24 / ragdoll::thigh_length * b.thigh.length, 0.075 * l.w_thigh, 0.068 * l.w_thigh);
   const std::string shin_size = vec(0.225 / ragdoll::shin_length * b.shank.length, 0.05 * l.w_shin, 0.05 * l.w_shin);
   const std::string foot_size = vec(0.055 * l.w, 0.045 * l.w, 0.5 * b.foot.length);
   const std::string foot_centre = vec(l.foot_x, 0, l.heel_z + 0.5 * b.foot.length);
   const std::string leg_class = right ? " class=\"leg_collision\"" : "";
-  x << in << "<body name=\"" << side << "thigh\" pos=\"" << vec(0, right ? -l.hip_y : l.hip_y, 0) << "\""
+  x << in << "<body name=\"" << side << "thigh\" pos=\"" << vec(0, y_sign * l.hip_y, 0) << "\""
     << (right ? " childclass=\"right_leg\"" : " euler=\"" + vec(0, l.left_tilt, 0) + "\"") << ">\n";
   if (right) x << in << "  <joint name=\"r_hip\" type=\"hinge\" axis=\"0 -1 0\" range=\"-0.785 2.051\" limited=\"true\"/>\n";
   x << in << "  " << inertial_x(b.thigh, b.thigh.com()) << "\n"
@@ -114,8 +117,8 @@ void leg(std::ostringstream& x, const Layout& l, bool right) {
       << in << "      <geom name=\"r_foot\" class=\"leg_collision\" conaffinity=\"0\" size=\"" << foot_size << "\" pos=\""
       << foot_centre << "\"/>\n";
   } else {
-    x << in << "      <geom name=\"l_foot\" type=\"ellipsoid\" size=\"" << foot_size << "\" pos=\"" << foot_centre << "\"/>\n"
-      << in << "      <geom name=\"support_l_heel\" class=\"support\" size=\"" << num(l.heel_radius) << "\" pos=\""
+    x << in << "      <geom name=\"" << side << "foot\" type=\"ellipsoid\" size=\"" << foot_size << "\" pos=\"" << foot_centre << "\"/>\n"
+      << in << "      <geom name=\"support_" << side << "heel\" class=\"support\" size=\"" << num(l.heel_radius) << "\" pos=\""
       << vec(l.foot_x, 0, l.heel_z + l.heel_radius) << "\"/>\n";
   }
   x << in << "    </body>\n" << in << "  </body>\n" << in << "</body>\n";
@@ -148,38 +151,80 @@ void arm(std::ostringstream& x, const Layout& l, bool right) {
     << in << "</body>\n";
 }
 
+// The right arm articulated in the sagittal plane (the arm scene): shoulder
+// and elbow hinges about -y, the hand welded to the forearm, colliding
+// through ellipsoids 1.125 times the segments' half-lengths (the thigh's
+// ratio), no trunk supports.
+void lifted_arm(std::ostringstream& x, const Layout& l) {
+  const limb::BodySegments& b = l.b;
+  const double r_ua = 0.045 * l.w_upper_arm, r_fa = 0.038 * l.w_forearm;
+  const double ua = b.upper_arm.length, fa = b.forearm.length;
+  const std::string in = "      ";
+  x << in << "<body name=\"r_upper_arm\" pos=\"" << vec(l.shoulder, -0.22 * l.w, -l.h + r_ua) << "\" childclass=\"right_leg\">\n"
+    << in << "  <joint name=\"r_shoulder\" type=\"hinge\" axis=\"0 -1 0\" range=\"-1.047 3.142\" limited=\"true\"/>\n"
+    << in << "  " << inertial_x(b.upper_arm, b.upper_arm.com()) << "\n"
+    << in << "  <geom name=\"r_upper_arm\" class=\"leg_collision\" size=\"" << vec(0.5625 * ua, r_ua, r_ua) << "\" pos=\""
+    << vec(0.5 * ua, 0, 0) << "\"/>\n"
+    << in << "  <body name=\"r_forearm\" pos=\"" << vec(ua, 0, 0) << "\">\n"
+    << in << "    <joint name=\"r_elbow\" type=\"hinge\" axis=\"0 -1 0\" range=\"0 2.618\" limited=\"true\"/>\n"
+    << in << "    " << inertial_x(b.forearm, b.forearm.com()) << "\n"
+    << in << "    <geom name=\"r_forearm\" class=\"leg_collision\" size=\"" << vec(0.5625 * fa, r_fa, r_fa) << "\" pos=\""
+    << vec(0.5 * fa, 0, 0) << "\"/>\n"
+    << in << "    <body name=\"r_hand\" pos=\"" << vec(fa, 0, 0) << "\">\n"
+    << in << "      " << inertial_x(b.hand, b.hand.com()) << "\n"
+    << in << "      <geom name=\"r_hand\" class=\"leg_collision\" conaffinity=\"0\" size=\""
+    << vec(0.09 * l.s, 0.045 * l.w, 0.025 * l.w) << "\" pos=\"" << vec(0.07 * l.s, 0, 0) << "\"/>\n"
+    << in << "    </body>\n"
+    << in << "  </body>\n"
+    << in << "</body>\n";
+}
+
 // A trunk part from `top` (head side) to `top + seg.length`, its body at the
 // middle; its centre of mass lies com_fraction of the length from the top.
 void trunk_part(std::ostringstream& x, const std::string& name, const limb::Segment& seg, double top, double half_y,
-                const Layout& l) {
+                const Layout& l, bool right_shoulder_support = false) {
   const double middle = top + 0.5 * seg.length;
   const std::string in = "      ";
   x << in << "<body name=\"" << name << "\" pos=\"" << vec(middle, 0, 0) << "\">\n"
     << in << "  " << inertial_x(seg, top + seg.com() - middle) << "\n"
     << in << "  <geom name=\"" << name << "\" type=\"ellipsoid\" size=\"" << vec(0.55 * seg.length, half_y * l.w, 0.1 * l.w)
-    << "\"/>\n"
-    << in << "</body>\n";
+    << "\"/>\n";
+  if (right_shoulder_support) {
+    // The arm scene's lifted arm no longer carries it: the trunk does, in
+    // the same place.
+    const double r_ua = 0.045 * l.w_upper_arm;
+    x << in << "  <geom name=\"support_r_shoulder\" class=\"support\" size=\"" << num(r_ua) << "\" pos=\""
+      << vec(l.shoulder - middle, -0.22 * l.w, -l.h + r_ua) << "\"/>\n";
+  }
+  x << in << "</body>\n";
 }
 
 }  // namespace
+
+ArmShapeScale arm_shape_scale(const limb::BodySegments& b) {
+  return {section_scale(b.upper_arm.mass, b.upper_arm.length, ragdoll::upper_arm_mass, ragdoll::upper_arm_length),
+          section_scale(b.forearm.mass, b.forearm.length, ragdoll::forearm_mass, ragdoll::forearm_length)};
+}
 
 LegShapeScale leg_shape_scale(const limb::BodySegments& b) {
   return {section_scale(b.thigh.mass, b.thigh.length, ragdoll::thigh_mass, ragdoll::thigh_length),
           section_scale(b.shank.mass, b.shank.length, ragdoll::shin_mass, ragdoll::shin_length)};
 }
 
-std::string human_scene_mjcf(const limb::BodySegments& b) {
+std::string human_scene_mjcf(const limb::BodySegments& b, const LimbDescription& limb) {
   const Layout l = layout(b);
+  const bool arm_scene = limb.name == right_arm().name;
   std::ostringstream x;
   x << "<!--\n"
     << "  limbmpc scene, generated: a supine " << limb::to_string(b.sex) << ", " << num(b.stature) << " m, "
     << num(b.mass) << " kg, on a red support platform, and two impedance-controlled paddles under the\n"
-    << "  right leg. Segment masses, centres of mass, inertias and lengths: de Leva 1996 (J. Biomech.\n"
+    << (arm_scene ? "  right arm (articulated; legs welded). Segment" : "  right leg. Segment")
+    << " masses, centres of mass, inertias and lengths: de Leva 1996 (J. Biomech.\n"
     << "  29(9):1223-1230, Table 4); everything else as models/supine_human.xml, whose header explains\n"
     << "  the scene (sim/human_scene.hpp says what is scaled and how).\n"
     << "-->\n";
-  x << R"(<mujoco model="supine_human">
-  <compiler angle="radian" inertiafromgeom="false"/>
+  x << (arm_scene ? "<mujoco model=\"supine_human_arm\">\n" : "<mujoco model=\"supine_human\">\n");
+  x << R"(  <compiler angle="radian" inertiafromgeom="false"/>
   <option timestep="0.001" gravity="0 0 -9.81" integrator="Euler" cone="elliptic" impratio="1000"
           noslip_iterations="0"/>
   <size njmax="500" nconmax="200"/>
@@ -238,7 +283,7 @@ std::string human_scene_mjcf(const limb::BodySegments& b) {
     << "      <geom name=\"pelvis\" type=\"ellipsoid\" size=\"" << vec(0.55 * lower.length + 0.03 * l.s, 0.17 * l.w, 0.1 * l.w)
     << "\" pos=\"" << vec(0.5 * l.navel, 0, 0) << "\"/>\n\n";
   trunk_part(x, "middle_body", b.middle_trunk, l.xiphoid, 0.16, l);
-  trunk_part(x, "upper_body", b.upper_trunk, l.c7, 0.19, l);
+  trunk_part(x, "upper_body", b.upper_trunk, l.c7, 0.19, l, arm_scene);
   // Head: vertex to C7 with the neck (de Leva's head); the neck body is its
   // visual part below the skull and carries no mass of its own.
   const limb::Segment& head = b.head;
@@ -252,27 +297,40 @@ std::string human_scene_mjcf(const limb::BodySegments& b) {
     << "        " << inertial_x(head, l.vertex + head.com() - skull_centre) << "\n"
     << "        <geom name=\"head\" type=\"ellipsoid\" size=\"" << vec(skull_half, 0.08 * l.w, 0.095 * l.w) << "\"/>\n"
     << "      </body>\n\n";
-  x << "      <!-- Arms beside the trunk, palms down; each upper arm carries two trunk supports. -->\n";
-  arm(x, l, true);
+  if (arm_scene) {
+    x << "      <!-- Right arm: the one the robot lifts. The left arm carries two trunk supports. -->\n";
+    lifted_arm(x, l);
+  } else {
+    x << "      <!-- Arms beside the trunk, palms down; each upper arm carries two trunk supports. -->\n";
+    arm(x, l, true);
+  }
   arm(x, l, false);
   x << "\n      <!-- Left leg, welded, resting on its heel (the fifth support). -->\n";
   leg(x, l, false);
-  x << "\n      <!-- Right leg: the one the robot lifts. -->\n";
-  leg(x, l, true);
+  if (arm_scene) {
+    x << "\n      <!-- Right leg, welded like the left, resting on its heel. -->\n";
+    leg(x, l, false, "r_");
+  } else {
+    x << "\n      <!-- Right leg: the one the robot lifts. -->\n";
+    leg(x, l, true);
+  }
   x << "    </body>\n\n";
 
-  // Paddles in the right leg's plane, parked below it (the trial places them).
-  const char* paddle_inertia = "0.0009096666666666666 0.0018833333333333332 0.0027763333333333333";
-  const double paddle_x[2] = {0.2, b.thigh.length + 0.198};
-  const char* names[2] = {"paddle_thigh", "paddle_shank"};
+  // Paddles in the limb's plane, parked below it (the trial places them).
+  // The arm's have a 0.10 m x 0.07 m face (models/supine_human_arm.xml says why).
+  const char* paddle_inertia = arm_scene ? "0.00041666666666666664 0.0008416666666666667 0.0012416666666666667"
+                                         : "0.0009096666666666666 0.0018833333333333332 0.0027763333333333333";
+  const double paddle_x[2] = {arm_scene ? l.shoulder + 0.145 : 0.2,
+                              arm_scene ? l.shoulder + b.upper_arm.length + 0.13 : b.thigh.length + 0.198};
+  const double paddle_y = arm_scene ? -0.22 * l.w : -l.hip_y;
   for (int i = 0; i < 2; ++i) {
-    const std::string n = names[i];
-    x << "    <body name=\"" << n << "\" pos=\"" << vec(paddle_x[i], -l.hip_y, -l.h) << "\">\n"
+    const std::string& n = limb.paddles[i];
+    x << "    <body name=\"" << n << "\" pos=\"" << vec(paddle_x[i], paddle_y, -l.h) << "\">\n"
       << "      <joint name=\"" << n << "_x\" type=\"slide\" axis=\"1 0 0\" damping=\"0\"/>\n"
       << "      <joint name=\"" << n << "_z\" type=\"slide\" axis=\"0 0 1\" damping=\"0\"/>\n"
       << "      <joint name=\"" << n << "_pitch\" type=\"hinge\" axis=\"0 -1 0\" damping=\"0\"/>\n"
       << "      <inertial pos=\"0 0 0\" mass=\"1.0\" diaginertia=\"" << paddle_inertia << "\"/>\n"
-      << "      <geom name=\"" << n << "\" class=\"paddle\"/>\n"
+      << "      <geom name=\"" << n << "\" class=\"paddle\"" << (arm_scene ? " size=\"0.05 0.035 0.005\"" : "") << "/>\n"
       << "    </body>\n";
   }
   x << "  </worldbody>\n</mujoco>\n";

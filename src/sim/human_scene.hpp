@@ -28,6 +28,7 @@
 #include <string>
 
 #include "limb/anthropometry.hpp"
+#include "sim/limb_description.hpp"
 
 namespace limbmpc::sim {
 
@@ -38,7 +39,15 @@ struct LegShapeScale {
   double thigh = 1.0, shank = 1.0;
 };
 LegShapeScale leg_shape_scale(const limb::BodySegments& body);
+// The same for the upper arm and forearm shapes.
+struct ArmShapeScale {
+  double upper_arm = 1.0, forearm = 1.0;
+};
+ArmShapeScale arm_shape_scale(const limb::BodySegments& body);
 
-std::string human_scene_mjcf(const limb::BodySegments& body);
+// The scene of `limb`: for the leg, the right leg articulated (as
+// models/supine_human.xml); for the arm, the right arm articulated and both
+// legs welded (as models/supine_human_arm.xml, whose header says how).
+std::string human_scene_mjcf(const limb::BodySegments& body, const LimbDescription& limb = right_leg());
 
 }  // namespace limbmpc::sim

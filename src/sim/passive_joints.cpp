@@ -1,12 +1,20 @@
 #include "sim/passive_joints.hpp"
 
+#include <stdexcept>
+
 namespace limbmpc::sim {
 
 PassiveJoints::PassiveJoints(const Scene& scene, std::shared_ptr<const limb::LegPassiveModel> model)
     : model_(std::move(model)) {
   const SceneIds& ids = scene.ids();
   const mjModel* m = scene.model();
-  const int joints[3] = {ids.hip, ids.knee, ids.ankle};
+  // The leg's model acts at its three hinges (hip, knee, ankle); with no
+  // model there is nothing to find.
+  if (!model_) return;
+  if (ids.distal_joint < 0)
+    throw std::invalid_argument("passive joint moments are a model of the leg's hip, knee and ankle; the " +
+                                ids.limb->name + " has no distal hinge for them");
+  const int joints[3] = {ids.joints[0], ids.joints[1], ids.distal_joint};
   for (int k = 0; k < 3; ++k) {
     qpos_[k] = m->jnt_qposadr[joints[k]];
     dof_[k] = m->jnt_dofadr[joints[k]];

@@ -27,8 +27,8 @@ class PassiveJoints {
 
  private:
   std::shared_ptr<const limb::LegPassiveModel> model_;
-  int qpos_[3];
-  int dof_[3];
+  int qpos_[3] = {0, 0, 0};  // found only with a model
+  int dof_[3] = {0, 0, 0};
 };
 
 }  // namespace limbmpc::sim

@@ -42,6 +42,11 @@ std::string models_dir() {
 
 std::string default_scene_path() { return (std::filesystem::path(models_dir()) / "supine_human.xml").string(); }
 
+std::string default_scene_path(const LimbDescription& limb) {
+  if (&limb == &right_leg() || limb.name == right_leg().name) return default_scene_path();
+  return (std::filesystem::path(models_dir()) / "supine_human_arm.xml").string();
+}
+
 namespace {
 
 struct LoadCall {
@@ -71,15 +76,15 @@ void text_load_call(void* p) {
 
 }  // namespace
 
-Scene Scene::load(const std::string& path) {
+Scene Scene::load(const std::string& path, const LimbDescription& limb) {
   char error[1024] = "";
   LoadCall call{path.c_str(), error, sizeof error};
   guarded_call(load_call, &call);
   if (call.model == nullptr) throw std::runtime_error(path + ": MuJoCo could not load the scene: " + error);
-  return from_model(call.model, path);
+  return from_model(call.model, path, limb);
 }
 
-Scene Scene::from_text(const std::string& xml, const std::string& name) {
+Scene Scene::from_text(const std::string& xml, const std::string& name, const LimbDescription& limb) {
   char error[1024] = "";
   // mjVFS holds fixed tables of file names (megabytes): not on the stack.
   auto vfs = std::make_unique<mjVFS>();
@@ -97,30 +102,36 @@ Scene Scene::from_text(const std::string& xml, const std::string& name) {
   }
   mj_deleteVFS(vfs.get());
   if (call.model == nullptr) throw std::runtime_error(name + ": MuJoCo could not load the scene: " + error);
-  return from_model(call.model, name);
+  return from_model(call.model, name, limb);
 }
 
-Scene Scene::from_model(mjModel* raw, const std::string& path) {
+Scene Scene::from_model(mjModel* raw, const std::string& path, const LimbDescription& limb) {
   Scene s;
   s.model_.reset(raw);
   s.path_ = path;
   const mjModel* m = raw;
   SceneIds& ids = s.ids_;
-  ids.pelvis = require_id(m, mjOBJ_BODY, "pelvis", path);
-  ids.thigh = require_id(m, mjOBJ_BODY, "r_thigh", path);
-  ids.shin = require_id(m, mjOBJ_BODY, "r_shin", path);
-  ids.foot = require_id(m, mjOBJ_BODY, "r_foot", path);
-  ids.hip = require_id(m, mjOBJ_JOINT, "r_hip", path);
-  ids.knee = require_id(m, mjOBJ_JOINT, "r_knee", path);
-  ids.ankle = require_id(m, mjOBJ_JOINT, "r_ankle", path);
-  ids.hip_qpos = m->jnt_qposadr[ids.hip];
-  ids.knee_qpos = m->jnt_qposadr[ids.knee];
-  ids.ankle_qpos = m->jnt_qposadr[ids.ankle];
-  ids.root_qpos = m->jnt_qposadr[require_id(m, mjOBJ_JOINT, "root", path)];
-  const char* names[2] = {"paddle_thigh", "paddle_shank"};
+  ids.limb = &limb;
+  ids.base = require_id(m, mjOBJ_BODY, limb.base_body, path);
+  ids.root_qpos = m->jnt_qposadr[require_id(m, mjOBJ_JOINT, limb.root_joint, path)];
+  for (int k = 0; k < 2; ++k) {
+    ids.links[k] = require_id(m, mjOBJ_BODY, limb.link_bodies[k], path);
+    ids.joints[k] = require_id(m, mjOBJ_JOINT, limb.joints[k], path);
+    ids.joint_qpos[k] = m->jnt_qposadr[ids.joints[k]];
+    if (m->jnt_type[ids.joints[k]] != mjJNT_HINGE)
+      throw std::runtime_error(path + ": joint '" + limb.joints[k] + "' of the " + limb.name + " is not a hinge");
+  }
+  ids.distal = require_id(m, mjOBJ_BODY, limb.distal_body, path);
+  if (!limb.distal_joint.empty()) {
+    ids.distal_joint = require_id(m, mjOBJ_JOINT, limb.distal_joint, path);
+    ids.distal_qpos = m->jnt_qposadr[ids.distal_joint];
+  }
+  if (m->body_parentid[ids.links[1]] != ids.links[0] || m->body_parentid[ids.distal] != ids.links[1])
+    throw std::runtime_error(path + ": the " + limb.name + "'s bodies must nest " + limb.link_bodies[0] + " > " +
+                             limb.link_bodies[1] + " > " + limb.distal_body);
   for (int i = 0; i < 2; ++i) {
     PaddleIds& p = ids.paddles[i];
-    const std::string n = names[i];
+    const std::string& n = limb.paddles[i];
     p.body = require_id(m, mjOBJ_BODY, n, path);
     p.geom = require_id(m, mjOBJ_GEOM, n, path);
     p.joint_x = require_id(m, mjOBJ_JOINT, n + "_x", path);
@@ -136,26 +147,27 @@ Scene Scene::from_model(mjModel* raw, const std::string& path) {
     p.half_thickness = m->geom_size[3 * p.geom + 2];
     for (int k = 0; k < 3; ++k) p.origin[k] = m->body_pos[3 * p.body + k];
   }
-  ids.is_leg_geom.assign(m->ngeom, 0);
+  ids.is_limb_geom.assign(m->ngeom, 0);
   ids.is_platform_geom.assign(m->ngeom, 0);
   for (int g = 0; g < m->ngeom; ++g) {
     const int body = m->geom_bodyid[g];
-    const bool leg = body == ids.thigh || body == ids.shin || body == ids.foot;
-    if (leg) ids.leg_visual_geoms.push_back(g);
+    const bool on_limb = body == ids.links[0] || body == ids.links[1] || body == ids.distal;
+    if (on_limb) ids.limb_visual_geoms.push_back(g);
     // Visual-only geoms (contype = conaffinity = 0) never appear in a contact.
     if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
     const bool platform = name != nullptr && std::string(name).rfind("platform", 0) == 0;
-    if (leg) {
-      ids.leg_geoms.push_back(g);
-      ids.is_leg_geom[g] = 1;
+    if (on_limb) {
+      ids.limb_geoms.push_back(g);
+      ids.is_limb_geom[g] = 1;
     } else if (platform) {
       ids.platform_geoms.push_back(g);
       ids.is_platform_geom[g] = 1;
     }
   }
-  if (ids.leg_geoms.empty())
-    throw std::runtime_error(path + ": the right leg (r_thigh, r_shin, r_foot) has no geom that collides");
+  if (ids.limb_geoms.empty())
+    throw std::runtime_error(path + ": the " + limb.name + " (" + limb.link_bodies[0] + ", " + limb.link_bodies[1] +
+                             ", " + limb.distal_body + ") has no geom that collides");
   if (ids.platform_geoms.empty())
     throw std::runtime_error(path + ": the scene has no colliding geom named platform*");
   return s;

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/limb_description.hpp"
+
 namespace limbmpc::sim {
 
 struct PaddleIds {
@@ -23,17 +25,21 @@ struct PaddleIds {
 };
 
 struct SceneIds {
-  int pelvis = -1, thigh = -1, shin = -1, foot = -1;
-  int hip = -1, knee = -1, ankle = -1;            // joints
-  int hip_qpos = -1, knee_qpos = -1, ankle_qpos = -1;
-  int root_qpos = -1;                             // pelvis free joint
-  std::array<PaddleIds, 2> paddles;               // 0: thigh, 1: shank
+  const LimbDescription* limb = nullptr;          // the names these ids were found by
+  int base = -1;                                  // the free trunk body (pelvis)
+  int root_qpos = -1;                             // its free joint
+  std::array<int, 2> links{-1, -1};               // link bodies, proximal first
+  std::array<int, 2> joints{-1, -1};              // the hinge turning each link
+  std::array<int, 2> joint_qpos{-1, -1};
+  int distal = -1;                                // body carried by the last link (foot, hand)
+  int distal_joint = -1, distal_qpos = -1;        // its hinge, or -1 when welded
+  std::array<PaddleIds, 2> paddles;               // one per link, in link order
   // Geoms that take part in collisions (contype or conaffinity set): those
-  // of the right thigh, shin and foot, and those named platform*.
-  std::vector<int> leg_geoms;
+  // of the limb's links and distal body, and those named platform*.
+  std::vector<int> limb_geoms;
   std::vector<int> platform_geoms;
-  std::vector<char> is_leg_geom, is_platform_geom;  // per geom
-  std::vector<int> leg_visual_geoms;              // every geom of the leg's bodies (rendering)
+  std::vector<char> is_limb_geom, is_platform_geom;  // per geom
+  std::vector<int> limb_visual_geoms;             // every geom of the limb's bodies (rendering)
 };
 
 struct ModelDeleter {
@@ -48,12 +54,12 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 class Scene {
  public:
   // Throws std::runtime_error with MuJoCo's message when the file does not
-  // compile, and names any body, joint or geom the experiment needs but
-  // the file lacks.
-  static Scene load(const std::string& path);
+  // compile, and names any body, joint or geom of `limb` (or the platform)
+  // that the file lacks.
+  static Scene load(const std::string& path, const LimbDescription& limb = right_leg());
   // The same from MJCF text in memory (a generated scene); `name` labels
   // errors and path(). The text may not include other files.
-  static Scene from_text(const std::string& xml, const std::string& name);
+  static Scene from_text(const std::string& xml, const std::string& name, const LimbDescription& limb = right_leg());
 
   const mjModel* model() const { return model_.get(); }
   mjModel* mutable_model() { return model_.get(); }
@@ -62,7 +68,7 @@ class Scene {
   DataPtr make_data() const { return DataPtr(mj_makeData(model_.get())); }
 
  private:
-  static Scene from_model(mjModel* raw, const std::string& path);
+  static Scene from_model(mjModel* raw, const std::string& path, const LimbDescription& limb);
 
   ModelPtr model_;
   SceneIds ids_;
@@ -74,5 +80,8 @@ class Scene {
 std::string models_dir();
 // The default scene file, models_dir()/supine_human.xml.
 std::string default_scene_path();
+// The built-in scene of a limb: supine_human.xml (the leg) or
+// supine_human_arm.xml (the arm articulated, the legs welded).
+std::string default_scene_path(const LimbDescription& limb);
 
 }  // namespace limbmpc::sim

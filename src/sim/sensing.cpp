@@ -13,8 +13,8 @@ Sensor::Sensor(const Scene& scene) : ids_(scene.ids()) {}
 
 void Sensor::read(const mjModel* m, const mjData* d, Measurement& out) const {
   out.q.resize(2);
-  out.q[0] = link_angle(d, ids_.thigh);
-  out.q[1] = link_angle(d, ids_.shin);
+  out.q[0] = link_angle(d, ids_.links[0]);
+  out.q[1] = link_angle(d, ids_.links[1]);
   out.leg_touches_platform = false;
   for (int i = 0; i < 2; ++i) {
     PaddleReading& p = out.paddles[i];
@@ -27,7 +27,7 @@ void Sensor::read(const mjModel* m, const mjData* d, Measurement& out) const {
   std::array<double, 2> weight{0.0, 0.0};
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    const bool leg1 = ids_.is_leg_geom[con.geom1], leg2 = ids_.is_leg_geom[con.geom2];
+    const bool leg1 = ids_.is_limb_geom[con.geom1], leg2 = ids_.is_limb_geom[con.geom2];
     if ((leg1 && ids_.is_platform_geom[con.geom2]) || (leg2 && ids_.is_platform_geom[con.geom1]))
       out.leg_touches_platform = true;
     for (int i = 0; i < 2; ++i) {
@@ -49,7 +49,7 @@ void Sensor::read(const mjModel* m, const mjData* d, Measurement& out) const {
       weight[i] += w;
     }
   }
-  const int links[2] = {ids_.thigh, ids_.shin};
+  const std::array<int, 2>& links = ids_.links;
   for (int i = 0; i < 2; ++i) {
     PaddleReading& p = out.paddles[i];
     if (p.contacts > 0) p.contact_point = weighted[i] / weight[i];
@@ -61,7 +61,7 @@ void Sensor::read(const mjModel* m, const mjData* d, Measurement& out) const {
     if (p.contacts > 0) p.contact_along_link = (p.contact_point - joint).dot(axis);
     p.contact_shift = std::abs(p.contact_along_link - reference_contact_[i]);
   }
-  const mjtNum* pelvis = d->xpos + 3 * ids_.pelvis;
+  const mjtNum* pelvis = d->xpos + 3 * ids_.base;
   double sq = 0.0;
   for (int k = 0; k < 3; ++k) sq += (pelvis[k] - reference_pelvis_[k]) * (pelvis[k] - reference_pelvis_[k]);
   out.trunk_displacement = std::sqrt(sq);
@@ -70,7 +70,7 @@ void Sensor::read(const mjModel* m, const mjData* d, Measurement& out) const {
 void Sensor::set_reference(const mjModel* m, const mjData* d) {
   reference_along_ = {0.0, 0.0};
   reference_contact_ = {0.0, 0.0};
-  const mjtNum* pelvis = d->xpos + 3 * ids_.pelvis;
+  const mjtNum* pelvis = d->xpos + 3 * ids_.base;
   for (int k = 0; k < 3; ++k) reference_pelvis_[k] = pelvis[k];
   Measurement now;
   read(m, d, now);

@@ -46,48 +46,49 @@ World::World(const Scene& scene, const WorldConfig& config)
   forward();
 }
 
-limb::Vec2 World::hip_position() const { return xz(data_->xpos + 3 * scene_.ids().thigh); }
+limb::Vec2 World::hip_position() const { return xz(data_->xpos + 3 * scene_.ids().links[0]); }
 
 void World::forward() {
   ModelData md{model_.get(), data_.get()};
   guarded_call(forward_call, &md);
 }
 
-void World::set_leg_pose(double thigh, double shank) {
+void World::set_limb_pose(double q0, double q1) {
   const SceneIds& ids = scene_.ids();
   mjModel* m = model_.get();
   mjData* d = data_.get();
   mj_resetData(m, d);
   fault_kind_ = -1;
-  d->qpos[ids.hip_qpos] = thigh;           // the pelvis is level at rest
-  d->qpos[ids.knee_qpos] = shank - thigh;  // relative knee angle
+  d->qpos[ids.joint_qpos[0]] = q0;       // the base is level at rest
+  d->qpos[ids.joint_qpos[1]] = q1 - q0;  // the second hinge is relative
   for (const PaddleIds& p : ids.paddles) d->qpos[p.qpos_z] = -1.0;  // out of the way
-  // The foot has no stiffness: start it at the limit gravity takes it to.
   forward();
-  const int ankle_dof = m->jnt_dofadr[ids.ankle];
-  const double* range = m->jnt_range + 2 * ids.ankle;
+  if (ids.distal_joint < 0) return;  // a welded distal body (the hand)
+  // The foot has no stiffness: start it at the limit gravity takes it to.
+  const int ankle_dof = m->jnt_dofadr[ids.distal_joint];
+  const double* range = m->jnt_range + 2 * ids.distal_joint;
   if (!passive_.active()) {
-    d->qpos[ids.ankle_qpos] = d->qfrc_bias[ankle_dof] > 0.0 ? range[0] : range[1];
+    d->qpos[ids.distal_qpos] = d->qfrc_bias[ankle_dof] > 0.0 ? range[0] : range[1];
     forward();
     return;
   }
   // With passive moments: where they balance the foot's weight, or the
   // limit the two together take it to.
   auto net = [&](double ankle) {
-    d->qpos[ids.ankle_qpos] = ankle;
+    d->qpos[ids.distal_qpos] = ankle;
     forward();
     return passive_.torques(d)[2] - d->qfrc_bias[ankle_dof];
   };
   double lo = range[0], hi = range[1];
   const double f_lo = net(lo), f_hi = net(hi);
   if (f_lo <= 0.0 || f_hi >= 0.0) {
-    d->qpos[ids.ankle_qpos] = f_lo <= 0.0 ? lo : hi;
+    d->qpos[ids.distal_qpos] = f_lo <= 0.0 ? lo : hi;
   } else {
     for (int k = 0; k < 60; ++k) {
       const double mid = 0.5 * (lo + hi);
       (net(mid) > 0.0 ? lo : hi) = mid;
     }
-    d->qpos[ids.ankle_qpos] = 0.5 * (lo + hi);
+    d->qpos[ids.distal_qpos] = 0.5 * (lo + hi);
   }
   forward();
 }

@@ -37,10 +37,11 @@ class World {
  public:
   World(const Scene& scene, const WorldConfig& config);
 
-  // Puts the leg at absolute angles (thigh, shank) with the pelvis at its
-  // rest pose, the foot at the joint limit gravity takes it to and the
-  // paddles parked out of the way; runs mj_forward.
-  void set_leg_pose(double thigh, double shank);
+  // Puts the limb's links at absolute angles (q0, q1: thigh and shank, or
+  // upper arm and forearm) with the trunk at its rest pose, a hinged distal
+  // body (the foot) at the joint limit gravity takes it to and the paddles
+  // parked out of the way; runs mj_forward.
+  void set_limb_pose(double q0, double q1);
 
   // One physics step. qfrc_applied is rebuilt every step: cleared, then each
   // force source adds its part (the impedance law, the passive joint
@@ -59,6 +60,7 @@ class World {
   std::string fault() const;
   bool faulted() const { return fault_kind_ >= 0; }
 
+  // The limb's first joint (hip, shoulder) in the x-z plane.
   limb::Vec2 hip_position() const;
 
   const PassiveJoints& passive() const { return passive_; }

@@ -130,7 +130,7 @@ TEST(HumanScene, TheBodyRestsOnItsFiveSupportsAndThePaddlesAlone) {
                                           std::tuple{limb::Sex::male, 1.64, 64.8}}) {
     const Scene scene = generated(sex, stature, mass);
     World w(scene, WorldConfig{});
-    w.set_leg_pose(0.2, -0.1);
+    w.set_limb_pose(0.2, -0.1);
     const mjModel* m = w.model();
     const mjData* d = w.data();
     // Every support touches the platform (z = 0) at its lowest point.
@@ -161,17 +161,17 @@ TEST(PassiveJoints, MujocoAppliesTheModelsTorquesWhichAreMinusTheControllersH) {
   WorldConfig config;
   config.passive = std::make_shared<limb::RienerEdrichPassive>(1.5);
   World w(scene, config);
-  w.set_leg_pose(0.628, 0.385);
+  w.set_limb_pose(0.628, 0.385);
   experiment::place_paddles(w);
   const SceneIds& ids = scene.ids();
   const mjModel* m = w.model();
   for (int k = 0; k < 500; ++k) {
-    const limb::LegJoints before(w.data()->qpos[ids.hip_qpos], w.data()->qpos[ids.knee_qpos], w.data()->qpos[ids.ankle_qpos]);
+    const limb::LegJoints before(w.data()->qpos[ids.joint_qpos[0]], w.data()->qpos[ids.joint_qpos[1]], w.data()->qpos[ids.distal_qpos]);
     w.step();
     if (k % 100 != 99) continue;
     const mjtNum* applied = w.data()->qfrc_applied;
     const limb::LegTorques tau = config.passive->torque(before);
-    const int dofs[3] = {m->jnt_dofadr[ids.hip], m->jnt_dofadr[ids.knee], m->jnt_dofadr[ids.ankle]};
+    const int dofs[3] = {m->jnt_dofadr[ids.joints[0]], m->jnt_dofadr[ids.joints[1]], m->jnt_dofadr[ids.distal_joint]};
     for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ(applied[dofs[j]], tau[j]) << j;
     // The controller's h at the same pose (the shank angle is thigh + knee).
     limb::JointVector q(2);
@@ -194,11 +194,11 @@ TEST(PassiveJoints, MujocoAppliesTheModelsTorquesWhichAreMinusTheControllersH) {
 
 TEST(PassiveJoints, NoneAppliesNothing) {
   World w(ragdoll(), WorldConfig{});
-  w.set_leg_pose(0.2, -0.1);
+  w.set_limb_pose(0.2, -0.1);
   experiment::place_paddles(w);
   for (int k = 0; k < 10; ++k) w.step();
   const SceneIds& ids = ragdoll().ids();
-  for (const int j : {ids.hip, ids.knee, ids.ankle}) EXPECT_EQ(w.data()->qfrc_applied[w.model()->jnt_dofadr[j]], 0.0);
+  for (const int j : {ids.joints[0], ids.joints[1], ids.distal_joint}) EXPECT_EQ(w.data()->qfrc_applied[w.model()->jnt_dofadr[j]], 0.0);
 }
 
 }  // namespace

@@ -79,12 +79,12 @@ TEST(Scene, AnalyticCollisionPairsSaveTheLegsOwnShapeAndNoVisualGeomCollides) {
   // (MuJoCo's convex collider against the paddle boxes, its plane routine
   // against the platform), so that a paddle rocks on it as before.
   const SceneIds& ids = current().ids();
-  auto leg_ellipsoid = [&](int g) { return ids.is_leg_geom[g] && m->geom_type[g] == mjGEOM_ELLIPSOID; };
+  auto leg_ellipsoid = [&](int g) { return ids.is_limb_geom[g] && m->geom_type[g] == mjGEOM_ELLIPSOID; };
   int pairs = 0;
   for (int g1 = 0; g1 < m->ngeom; ++g1) {
     const bool collides = m->geom_contype[g1] || m->geom_conaffinity[g1];
     // Visual shapes are in groups 0-2 and never collide; collision shapes are hidden in 3.
-    if (m->geom_group[g1] < 3 && m->geom_type[g1] != mjGEOM_BOX && !current().ids().is_leg_geom[g1]) {
+    if (m->geom_group[g1] < 3 && m->geom_type[g1] != mjGEOM_BOX && !current().ids().is_limb_geom[g1]) {
       EXPECT_FALSE(collides) << mj_id2name(m, mjOBJ_GEOM, g1) << " is visual but collides";
     }
     for (int g2 = g1 + 1; g2 < m->ngeom; ++g2) {
@@ -101,7 +101,7 @@ TEST(Scene, AnalyticCollisionPairsSaveTheLegsOwnShapeAndNoVisualGeomCollides) {
 
 TEST(Scene, AtRestOnlyTheSupportsAndThePaddlesTouch) {
   World w(current(), WorldConfig{});
-  w.set_leg_pose(0.2, -0.1);
+  w.set_limb_pose(0.2, -0.1);
   experiment::place_paddles(w);
   for (int k = 0; k < 2000; ++k) w.step();
   const mjModel* m = w.model();
@@ -127,7 +127,7 @@ double friction_ratio(const World& w, int paddle) {
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     const int g = ids.paddles[paddle].geom;
-    if (!((con.geom1 == g && ids.is_leg_geom[con.geom2]) || (con.geom2 == g && ids.is_leg_geom[con.geom1]))) continue;
+    if (!((con.geom1 == g && ids.is_limb_geom[con.geom2]) || (con.geom2 == g && ids.is_limb_geom[con.geom1]))) continue;
     mjtNum f[6];
     mj_contactForce(m, d, c, f);
     normal += f[0];
@@ -140,7 +140,7 @@ double friction_ratio(const World& w, int paddle) {
 // largest tangential-to-normal force ratio before it does.
 double sliding_ratio(const Scene& scene, int paddle, double direction) {
   World w(scene, WorldConfig{});
-  w.set_leg_pose(0.2, -0.1);
+  w.set_limb_pose(0.2, -0.1);
   experiment::place_paddles(w);
   for (int k = 0; k < 1000; ++k) w.step();
   w.reset_reference();
