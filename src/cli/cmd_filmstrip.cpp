@@ -81,7 +81,8 @@ int run_filmstrip(const FilmstripOptions& opt) {
   std::vector<unsigned char> strip(row * opt.height, 40);
   for (int k = 0; k < n; ++k) {
     const Moment& m = moments[k];
-    const auto& rgb = renderer.render(r.qpos_at(m.frame), panel_overlay(r.frames[m.frame], m.name));
+    const auto& rgb =
+        renderer.render(r.qpos_at(m.frame), panel_overlay(r.frames[m.frame], m.name, scene.ids().limb->link_names));
     for (int y = 0; y < opt.height; ++y)
       std::memcpy(strip.data() + y * row + static_cast<std::size_t>(k) * (opt.width + kGap) * 3,
                   rgb.data() + y * panel_row, panel_row);

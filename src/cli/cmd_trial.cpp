@@ -74,7 +74,8 @@ int run_trial_command(const TrialOptions& opt) {
     return kExitFailure;
   }
   const CaptionContext caption{meta.identity.id, {config.protocol.goal[0], config.protocol.goal[1]},
-                               recording.simulated_time, opt.video_settings.speed};
+                               recording.simulated_time, opt.video_settings.speed,
+                               &experiment::limb_description(config)};
   const VideoTiming timing = write_trial_video(scene, config, recording, caption, opt.video_settings, opt.video);
   report_video(opt.video, recording, opt.video_settings, timing, wall);
   return status;

@@ -30,7 +30,7 @@ int run_view(const ViewCommandOptions& opt) {
             << " s: it matches its steps.csv\n";
 
   CaptionContext caption{folder.id, {folder.config.protocol.goal[0], folder.config.protocol.goal[1]},
-                         r.simulated_time, 1.0};
+                         r.simulated_time, 1.0, &experiment::limb_description(folder.config)};
   sim::ViewerFrames frames;
   frames.count = r.size();
   frames.interval = r.interval;

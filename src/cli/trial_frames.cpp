@@ -1,5 +1,6 @@
 #include "cli/trial_frames.hpp"
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -45,24 +46,36 @@ void add_arrows(const experiment::TrialFrame& frame, sim::Overlay& overlay) {
 
 }  // namespace
 
+// "upper_arm" as a caption label: "Upper arm".
+static std::string label(std::string name) {
+  for (char& ch : name)
+    if (ch == '_') ch = ' ';
+  if (!name.empty()) name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
+  return name;
+}
+
 sim::Overlay frame_overlay(const experiment::TrialFrame& f, const CaptionContext& c) {
   sim::Overlay o;
   add_arrows(f, o);
-  o.labels = "Time\nPhase\nThigh\nShank\nKnee\nThigh paddle\nShank paddle";
+  const sim::LimbDescription& limb = *c.limb;
+  const std::string a = label(limb.link_names[0]), b = label(limb.link_names[1]);
+  o.labels = "Time\nPhase\n" + a + "\n" + b + "\n" + label(limb.joint_names[1]) + "\n" + a + " paddle\n" + b + " paddle";
   o.values = printf_string("%.2f s of %.2f", f.time, c.simulated_time) + "\n" + experiment::to_string(f.phase) +
              "\n" + angle(f.q[0]) + "\n" + angle(f.q[1]) + "\n" + angle(f.q[1] - f.q[0]) + "\n" +
              force(f.paddles[0]) + "\n" + force(f.paddles[1]);
   o.title = c.trial_id + printf_string("\nghost: the goal (%.3f, %.3f) rad", c.goal[0], c.goal[1]) +
-            "\narrows: paddle forces on the leg, 0.25 m per 100 N";
+            "\narrows: paddle forces on the " + limb.name.substr(limb.name.find('_') + 1) + ", 0.25 m per 100 N";
   if (c.speed != 1.0) o.title += printf_string("\nplayed at x%g", c.speed);
   return o;
 }
 
-sim::Overlay panel_overlay(const experiment::TrialFrame& f, const std::string& name) {
+sim::Overlay panel_overlay(const experiment::TrialFrame& f, const std::string& name,
+                           const std::array<std::string, 2>& link_names) {
   sim::Overlay o;
   add_arrows(f, o);
   o.labels = name;
-  o.values = printf_string("t = %.1f s   thigh %.2f, shank %.2f rad", f.time, f.q[0], f.q[1]);
+  o.values = printf_string("t = %.1f s   %s %.2f, %s %.2f rad", f.time, link_names[0].c_str(), f.q[0],
+                           link_names[1].c_str(), f.q[1]);
   return o;
 }
 

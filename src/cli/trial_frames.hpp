@@ -18,13 +18,15 @@ struct CaptionContext {
   limb::Vec2 goal = limb::Vec2::Zero();
   double simulated_time = 0.0;
   double speed = 1.0;
+  const sim::LimbDescription* limb = &sim::right_leg();  // names in the caption
 };
 
 // The full caption (top left: time, phase, angles, paddle forces; top right:
 // the trial and a legend) and a force arrow per paddle in contact.
 sim::Overlay frame_overlay(const experiment::TrialFrame& frame, const CaptionContext& context);
 // One line for a filmstrip panel: `name`, time and angles.
-sim::Overlay panel_overlay(const experiment::TrialFrame& frame, const std::string& name);
+sim::Overlay panel_overlay(const experiment::TrialFrame& frame, const std::string& name,
+                           const std::array<std::string, 2>& link_names);
 
 std::array<float, 3> phase_colour(experiment::Phase phase);
 

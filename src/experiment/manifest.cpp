@@ -24,6 +24,7 @@ Manifest manifest_of(const Sweep& sweep) {
   Manifest m;
   m.sweep_hash = sweep.hash;
   m.set_names = sweep.set_names;
+  m.link_names = sweep.link_names;
   for (const TrialSpec& t : sweep.trials) m.trials.push_back(identity_of(t, sweep));
   return m;
 }
@@ -34,6 +35,7 @@ void write_manifest(const std::filesystem::path& run_dir, const Manifest& manife
   j["limbmpc_version"] = kVersion;
   j["sweep_hash"] = manifest.sweep_hash;
   j["variation_sets"] = manifest.set_names;
+  if (manifest.link_names != Manifest{}.link_names) j["link_names"] = manifest.link_names;
   Json trials = Json::array();
   for (const TrialIdentity& t : manifest.trials) {
     Json e;
@@ -62,6 +64,11 @@ Manifest read_manifest(const std::filesystem::path& run_dir) {
     Manifest m;
     m.sweep_hash = j.at("sweep_hash").get<std::string>();
     m.set_names = j.at("variation_sets").get<std::vector<std::string>>();
+    if (j.contains("link_names")) {
+      const auto names = j.at("link_names").get<std::vector<std::string>>();
+      if (names.size() != 2) throw std::runtime_error("link_names needs two names");
+      m.link_names = {names[0], names[1]};
+    }
     for (const Json& e : j.at("trials")) {
       TrialIdentity t;
       t.index = e.at("index").get<int>();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,9 @@ namespace limbmpc::experiment {
 struct Manifest {
   std::string sweep_hash;
   std::vector<std::string> set_names;
+  // The limb's link names (goal and R^2 columns); written only when they
+  // are not the leg's, so a leg run's manifest is what it always was.
+  std::array<std::string, 2> link_names = {"thigh", "shank"};
   std::vector<TrialIdentity> trials;  // in index order
 };
 

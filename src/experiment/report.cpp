@@ -190,19 +190,18 @@ void write_table(const Manifest& manifest, const std::map<int, Found>& found, co
 
 }  // namespace
 
-const std::vector<std::string>& metric_columns() {
-  // Every key summary.json has from "success" on, in its order: one list.
-  static const std::vector<std::string> columns = [] {
-    std::vector<std::string> keys;
-    bool on = false;
-    const Json empty = summary_json(TrialResult{}, TrialMeta{});  // named: items() does not extend its life
-    for (const auto& [key, value] : empty.items()) {
-      on |= key == "success";
-      if (on) keys.push_back(key);
-    }
-    return keys;
-  }();
-  return columns;
+std::vector<std::string> metric_columns(const std::array<std::string, 2>& link_names) {
+  // Every key summary.json has from "success" on, in its order.
+  std::vector<std::string> keys;
+  bool on = false;
+  TrialResult empty_trial;
+  empty_trial.link_names = link_names;
+  const Json empty = summary_json(empty_trial, TrialMeta{});  // named: items() does not extend its life
+  for (const auto& [key, value] : empty.items()) {
+    on |= key == "success";
+    if (on) keys.push_back(key);
+  }
+  return keys;
 }
 
 ReportResult write_report(const std::vector<fs::path>& dirs, const fs::path& out) {
@@ -222,10 +221,11 @@ ReportResult write_report(const std::vector<fs::path>& dirs, const fs::path& out
   ReportResult result;
   result.trials_in_sweep = static_cast<int>(manifest.trials.size());
   std::ostringstream csv, timing;
-  csv << "index,id,group,goal_thigh,goal_shank";
+  const std::vector<std::string> columns = metric_columns(manifest.link_names);
+  csv << "index,id,group,goal_" << manifest.link_names[0] << ",goal_" << manifest.link_names[1];
   for (const auto& s : manifest.set_names) csv << ',' << csv_field(s);
   csv << ",crashed,error,git_commit";
-  for (const std::string& c : metric_columns()) csv << ',' << c;
+  for (const std::string& c : columns) csv << ',' << c;
   csv << '\n';
   // overhead: the trial's wall time beyond MuJoCo's own step, relative to
   // it (the MPC, sensing, bookkeeping and writing the files).
@@ -249,7 +249,7 @@ ReportResult write_report(const std::vector<fs::path>& dirs, const fs::path& out
         << format_number(t.goal[1]);
     for (const auto& [set, option] : t.variations) csv << ',' << csv_field(option);
     csv << ',' << (crashed ? "true" : "false") << ',' << csv_field(s.value("error", "")) << ',' << csv_field(commit);
-    for (const std::string& c : metric_columns()) csv << ',' << csv_value(s.contains(c) ? s[c] : Json());
+    for (const std::string& c : columns) csv << ',' << csv_value(s.contains(c) ? s[c] : Json());
     csv << '\n';
     const Found& f = it->second;
     timing << t.index << ',' << csv_field(t.id) << ',' << format_number(f.wall_seconds) << ','

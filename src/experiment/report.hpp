@@ -12,6 +12,7 @@
 #pragma once
 
 #include <filesystem>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ struct ReportResult {
 ReportResult write_report(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out);
 
 // The summary.json keys that summary.csv has as metric columns, in order.
-const std::vector<std::string>& metric_columns();
+// The summary.json keys summary.csv has, for a limb's link names (its R^2
+// columns carry them).
+std::vector<std::string> metric_columns(const std::array<std::string, 2>& link_names = {{"thigh", "shank"}});
 
 }  // namespace limbmpc::experiment

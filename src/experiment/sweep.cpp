@@ -226,6 +226,7 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   // The base config must be valid by itself (the sweep section aside).
   // Its own goal need not be a movement: the sweep's goals replace it.
   const Config base_config = read_config_node(split(load()).first, name, /*check_movement=*/false);
+  out.link_names = limb_description(base_config).link_names;
   if (goals.empty()) {
     // The base's own goal is the sweep's: refused, with its line, if it would not move the leg.
     if (!movement_problem(base_config.protocol).empty()) read_config_node(split(load()).first, name);

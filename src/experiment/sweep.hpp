@@ -14,6 +14,7 @@
 //     group_by: goal          # goal, a variation set's name, none, or a list
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,7 @@ struct TrialSpec {
 struct Sweep {
   std::vector<TrialSpec> trials;
   std::vector<std::string> set_names;
+  std::array<std::string, 2> link_names = {"thigh", "shank"};  // the limb's (one per sweep)
   std::string group_by;               // "goal", a set name, "none", or names joined by ","
   std::string resolved;               // config.yaml: the base config and the sweep section
   std::string hash;                   // of every trial's id and config
