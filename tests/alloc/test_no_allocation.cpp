@@ -128,3 +128,27 @@ TEST(NoAllocation, TheOneKilohertzLoopWithPassiveMoments) {
 
 }  // namespace
 }  // namespace limbmpc
+
+namespace limbmpc {
+namespace {
+
+// The arm's 1 kHz loop, in its built-in scene and in a generated one.
+TEST(NoAllocation, TheOneKilohertzLoopOfTheArm) {
+  for (const char* text : {"limb: right_arm\n", "limb: right_arm\nhuman: {preset: female_p05}\n"}) {
+    const experiment::Config config = experiment::parse_config(text, "alloc.yaml");
+    const sim::Scene scene = experiment::load_scene(config);
+    sim::World world(scene, experiment::world_config(config));
+    world.set_limb_pose(0.6, 1.0);
+    experiment::place_paddles(world);
+    sim::Measurement reading;
+    world.step(&reading);
+    testing::CountAllocations counter;
+    for (int k = 0; k < 2000; ++k) world.step(&reading);
+    EXPECT_EQ(counter.count(), 0) << text;
+    EXPECT_GT(reading.paddles[0].contacts, 0) << text;
+    EXPECT_GT(reading.paddles[1].contacts, 0) << text;
+  }
+}
+
+}  // namespace
+}  // namespace limbmpc

@@ -1,0 +1,94 @@
+// The arm end to end: the default arm trial in MuJoCo judged by the paper's
+// thresholds, its records named after the arm's links, and the config
+// errors that keep leg settings off the arm.
+#include <gtest/gtest.h>
+
+#include "common/yaml_reader.hpp"
+#include "experiment/config.hpp"
+#include "experiment/config_dump.hpp"
+#include "experiment/scene_source.hpp"
+#include "experiment/sweep.hpp"
+#include "experiment/trial.hpp"
+#include "experiment/trial_output.hpp"
+
+namespace limbmpc::experiment {
+namespace {
+
+std::string config_error(const std::string& text) {
+  try {
+    parse_config(text, "arm.yaml");
+  } catch (const yaml::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ArmTrial, TheDefaultArmTrialMeetsThePapersThresholds) {
+  const Config config = parse_config("limb: right_arm\n", "arm.yaml");
+  const sim::Scene scene = load_scene(config);
+  const TrialResult r = run_trial(scene, config);
+  const TrialMetrics& m = r.metrics;
+  EXPECT_TRUE(m.success) << m.failure;
+  EXPECT_LT(m.time_to_goal, m.allowed_time);
+  EXPECT_LT(m.time_to_start, m.allowed_time);
+  EXPECT_LT(m.max_slip_cm, 1.5);
+  EXPECT_LE(m.max_force, 150.0);
+  EXPECT_FALSE(m.platform_contact);
+  EXPECT_LT(m.max_trunk_displacement, 0.002);
+  // The records speak of the arm.
+  const std::string csv = steps_csv_text(r);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header.find("thigh"), std::string::npos) << header;
+  EXPECT_EQ(header.find("shank"), std::string::npos) << header;
+  EXPECT_EQ(header.rfind("time,phase,waypoint,q_upper_arm,q_forearm,qdes_upper_arm,qdes_forearm,xeq_upper_arm_x,", 0), 0u)
+      << header;
+  const Json summary = summary_json(r, TrialMeta{});
+  EXPECT_TRUE(summary.contains("r2_lift_upper_arm"));
+  EXPECT_TRUE(summary.contains("r2_lower_forearm"));
+}
+
+TEST(ArmConfig, LegSettingsAndUnknownLimbsAreRefusedWithFileLineAndKey) {
+  EXPECT_NE(config_error("limb: left_arm\n").find("arm.yaml:1:7: limb: 'left_arm' is not a limb"), std::string::npos)
+      << config_error("limb: left_arm\n");
+  // The arm's joints are the shoulder and the elbow.
+  const std::string knee = config_error("limb: right_arm\ncontroller:\n  limits: {knee: [-1, 0]}\n");
+  EXPECT_NE(knee.find("arm.yaml:3:"), std::string::npos) << knee;
+  EXPECT_NE(knee.find("controller.limits.knee"), std::string::npos) << knee;
+  EXPECT_EQ(config_error("limb: right_arm\ncontroller:\n  limits: {elbow: [0.02, 2.5]}\n"), "");
+  // Passive moments are a model of the leg's joints.
+  const std::string passive = config_error("limb: right_arm\nhuman: {preset: female_p50, passive_moments: andersen}\n");
+  EXPECT_NE(passive.find("human.passive_moments"), std::string::npos) << passive;
+  EXPECT_NE(passive.find("right_arm"), std::string::npos) << passive;
+  // Paddles name the arm's links.
+  const std::string paddles = config_error("limb: right_arm\npaddles: [{link: thigh, distance: 0.1}]\n");
+  EXPECT_NE(paddles.find("paddles"), std::string::npos) << paddles;
+}
+
+TEST(ArmConfig, TheArmsDefaultsAndAResolvedConfigThatReadsBackTheSame) {
+  const Config arm = parse_config("limb: right_arm\n", "arm.yaml");
+  EXPECT_EQ(arm.paddles[0].link, "upper_arm");
+  EXPECT_EQ(arm.paddles[1].link, "forearm");
+  EXPECT_EQ(arm.leg.links[0].name, "upper_arm");
+  EXPECT_DOUBLE_EQ(arm.controller.mpc.limits.joint[1].first, 0.01);
+  EXPECT_EQ(load_scene(arm).ids().limb, &sim::right_arm());
+  // A leg config says nothing of limbs (its text, hash and ids are as before).
+  EXPECT_EQ(config_identity(parse_config("", "leg.yaml")).find("limb:"), std::string::npos);
+  const std::string text = config_identity(arm);
+  EXPECT_EQ(text.rfind("limb: right_arm\n", 0), 0u);
+}
+
+TEST(ArmSweep, ASweepMovesOneLimb) {
+  try {
+    expand_sweep_text("sweep:\n  variations:\n    - name: limb\n      options:\n        - {name: arm, set: {limb: right_arm}}\n",
+                      "s.yaml", {});
+    FAIL() << "a sweep varying the limb was accepted";
+  } catch (const yaml::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("one limb"), std::string::npos) << e.what();
+  }
+  const Sweep arm = expand_sweep_text("limb: right_arm\nsweep:\n  goals: [[0.5, 0.9], [0.7, 1.2]]\n", "s.yaml", {});
+  ASSERT_EQ(arm.trials.size(), 2u);
+  EXPECT_EQ(arm.link_names[0], "upper_arm");
+}
+
+}  // namespace
+}  // namespace limbmpc::experiment
