@@ -462,10 +462,23 @@ void set_override(YAML::Node& root, const std::string& path, const YAML::Node& v
     }
   }
   if (parts.empty()) throw yaml::ConfigError(origin + ": empty key");
-  // A list the file does not spell out is taken from the built-in defaults,
-  // so that paddles[1].stiffness=500 works on an empty config.
-  static const YAML::Node defaults = YAML::Load(dump_config(Config{}));
-  YAML::Node fallback = defaults;
+  // A list the file does not spell out is taken from the built-in defaults
+  // of the config's limb, so that paddles[1].stiffness=500 works on an
+  // empty config (and names the arm's forearm on `limb: right_arm`).
+  static const YAML::Node leg_defaults = YAML::Load(dump_config(Config{}));
+  static const YAML::Node arm_defaults = [] {
+    Config arm;
+    arm.limb = sim::right_arm().name;
+    const LimbDefaults d = limb_defaults(arm.limb);
+    arm.paddles = d.paddles;
+    arm.protocol.start = d.start;
+    arm.protocol.goal = d.goal;
+    arm.controller.mpc.limits.joint = d.joint_limits;
+    return YAML::Load(dump_config(arm));
+  }();
+  const YAML::Node limb = lookup(root, "limb");
+  const bool arm = limb.IsDefined() && limb.IsScalar() && limb.Scalar() == sim::right_arm().name;
+  YAML::Node fallback = arm ? arm_defaults : leg_defaults;
   YAML::Node node = root;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const bool last = i + 1 == parts.size();

@@ -55,7 +55,7 @@ std::vector<const TrialSpec*> shard_of(const Sweep& sweep, const RunOptions& o) 
 int print_dry_run(const Sweep& sweep, const std::vector<const TrialSpec*>& mine, const RunOptions& o) {
   std::cout << "# " << mine.size() << " of " << sweep.trials.size() << " trials (shard " << o.shard_index << "/"
             << o.shard_count << "), sweep hash " << sweep.hash << "\n";
-  std::cout << "index\tid\tgroup\tgoal_thigh\tgoal_shank\tconfig_hash\n";
+  std::cout << "index\tid\tgroup\tgoal_" << sweep.link_names[0] << "\tgoal_" << sweep.link_names[1] << "\tconfig_hash\n";
   for (const TrialSpec* t : mine)
     std::cout << t->index << '\t' << t->id << '\t' << t->group << '\t' << t->goal_thigh << '\t' << t->goal_shank
               << '\t' << t->hash << '\n';

@@ -71,6 +71,11 @@ TEST(ArmConfig, TheArmsDefaultsAndAResolvedConfigThatReadsBackTheSame) {
   EXPECT_EQ(arm.leg.links[0].name, "upper_arm");
   EXPECT_DOUBLE_EQ(arm.controller.mpc.limits.joint[1].first, 0.01);
   EXPECT_EQ(load_scene(arm).ids().limb, &sim::right_arm());
+  // An index into a list the file leaves out takes the arm's defaults.
+  const Config stiff = parse_config("limb: right_arm\n", "arm.yaml", {"paddles[1].stiffness=500"});
+  EXPECT_EQ(stiff.paddles[1].link, "forearm");
+  EXPECT_DOUBLE_EQ(stiff.paddles[1].stiffness, 500.0);
+  EXPECT_DOUBLE_EQ(stiff.paddles[1].distance, 0.13);
   // A leg config says nothing of limbs (its text, hash and ids are as before).
   EXPECT_EQ(config_identity(parse_config("", "leg.yaml")).find("limb:"), std::string::npos);
   const std::string text = config_identity(arm);
