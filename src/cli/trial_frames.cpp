@@ -64,7 +64,7 @@ sim::Overlay frame_overlay(const experiment::TrialFrame& f, const CaptionContext
              "\n" + angle(f.q[0]) + "\n" + angle(f.q[1]) + "\n" + angle(f.q[1] - f.q[0]) + "\n" +
              force(f.paddles[0]) + "\n" + force(f.paddles[1]);
   o.title = c.trial_id + printf_string("\nghost: the goal (%.3f, %.3f) rad", c.goal[0], c.goal[1]) +
-            "\narrows: paddle forces on the " + limb.name.substr(limb.name.find('_') + 1) + ", 0.25 m per 100 N";
+            "\narrows: paddle forces on the " + limb.noun + ", 0.25 m per 100 N";
   if (c.speed != 1.0) o.title += printf_string("\nplayed at x%g", c.speed);
   return o;
 }

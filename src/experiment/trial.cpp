@@ -2,12 +2,16 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
+#include "common/number_format.hpp"
 #include "experiment/metrics.hpp"
 #include "experiment/path_planner.hpp"
 #include "experiment/placement.hpp"
 #include "experiment/world_setup.hpp"
+#include "limb/equilibrium.hpp"
+#include "limb/limb_model.hpp"
 #include "mpc/paper_mpc.hpp"
 #include "mpc/trajectory.hpp"
 #include "sim/world.hpp"
@@ -38,6 +42,12 @@ bool finite(const sim::Measurement& r) {
   for (const auto& p : r.paddles)
     if (!p.force.allFinite() || !p.position.allFinite()) return false;
   return true;
+}
+
+std::string two_decimals(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", v);
+  return text;
 }
 
 // The trial protocol around one controller (whichever the config names).
@@ -82,6 +92,28 @@ class TrialRunner {
 
     world_.set_limb_pose(start[0], start[1]);
     const Placement placement = place_paddles(world_);
+    // Can paddles that only push hold the limb still at the goal? The static
+    // balance of the limb MuJoCo simulates (as the placement reads it) says
+    // which normal force each must press with; a negative one is a pull (a
+    // forearm leaning past vertical over a paddle below it). No leg goal of
+    // the paper's range needs one (the least is 14.8 N).
+    if (m.reachable) {
+      const limb::LimbModel true_model(placement.true_leg);
+      const limb::ContactVector f = limb::normal_holding_force(true_model, goal);
+      const limb::ContactVector n = true_model.contact_normals(goal);
+      for (int i = 0; i < static_cast<int>(placement.true_leg.contacts.size()) && m.reachable; ++i) {
+        const double press = -f.segment<2>(2 * i).dot(n.segment<2>(2 * i));
+        if (press >= 0.0) continue;
+        m.reachable = false;
+        m.unreachable_reason = "holding the " + world_.scene().ids().limb->noun + " at the goal needs the " +
+                               placement.true_leg.links[placement.true_leg.contacts[i].link].name +
+                               " paddle to pull (normal force " + two_decimals(press) + " N); paddles only push";
+      }
+      if (!m.reachable && config_.protocol.skip_unreachable) {
+        m.failure = "unreachable: " + m.unreachable_reason;
+        return finish(out);
+      }
+    }
     for (double t = 0.0; t < config_.protocol.settle_time; t += world_.model()->opt.timestep) step();
     if (world_.faulted()) {
       m.failure = "while settling: " + world_.fault();

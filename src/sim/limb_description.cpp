@@ -12,7 +12,8 @@ const LimbDescription& right_leg() {
                                  {"thigh", "shank"},
                                  "r_foot",
                                  "r_ankle",
-                                 {"paddle_thigh", "paddle_shank"}};
+                                 {"paddle_thigh", "paddle_shank"},
+                                 "leg"};
   return d;
 }
 
@@ -26,7 +27,8 @@ const LimbDescription& right_arm() {
                                  {"upper_arm", "forearm"},
                                  "r_hand",
                                  "",
-                                 {"paddle_upper_arm", "paddle_forearm"}};
+                                 {"paddle_upper_arm", "paddle_forearm"},
+                                 "arm"};
   return d;
 }
 

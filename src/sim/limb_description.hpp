@@ -27,6 +27,7 @@ struct LimbDescription {
   std::string distal_body;                // carried by the last link: r_foot, r_hand
   std::string distal_joint;               // its hinge ("" when it is welded)
   std::array<std::string, 2> paddles;     // paddle bodies, one per link
+  std::string noun;                       // "leg", "arm": for messages and captions
 };
 
 // The paper's limb: the right leg of models/supine_human.xml.

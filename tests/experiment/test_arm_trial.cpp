@@ -47,6 +47,26 @@ TEST(ArmTrial, TheDefaultArmTrialMeetsThePapersThresholds) {
   EXPECT_TRUE(summary.contains("r2_lower_forearm"));
 }
 
+// A forearm leaning past vertical over the paddle below it can only be held
+// by a pull: the goal is reported unreachable with the force it would need
+// (and MuJoCo agrees: held by that placement, it falls over; results/arm).
+TEST(ArmTrial, AGoalThatNeedsAPullingPaddleIsUnreachable) {
+  const Config config =
+      parse_config("limb: right_arm\nprotocol: {goal: [0.9, 1.9], skip_unreachable: true}\n", "arm.yaml");
+  const TrialMetrics m = run_trial(load_scene(config), config).metrics;
+  EXPECT_FALSE(m.reachable);
+  EXPECT_FALSE(m.success);
+  EXPECT_NE(m.unreachable_reason.find("needs the forearm paddle to pull (normal force -8."), std::string::npos)
+      << m.unreachable_reason;
+  EXPECT_EQ(m.failure, "unreachable: " + m.unreachable_reason);
+  // Below vertical it is reachable and pressed on.
+  const Config below = parse_config("limb: right_arm\nprotocol: {goal: [0.9, 1.3], skip_unreachable: true}\n", "arm.yaml");
+  Config quick = below;
+  quick.protocol.cap_factor = 0.01;  // ends at once: only the checks before the movement matter here
+  const TrialMetrics r = run_trial(load_scene(quick), quick).metrics;
+  EXPECT_TRUE(r.reachable) << r.unreachable_reason;
+}
+
 TEST(ArmConfig, LegSettingsAndUnknownLimbsAreRefusedWithFileLineAndKey) {
   EXPECT_NE(config_error("limb: left_arm\n").find("arm.yaml:1:7: limb: 'left_arm' is not a limb"), std::string::npos)
       << config_error("limb: left_arm\n");
