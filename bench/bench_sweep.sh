@@ -5,11 +5,29 @@
 # physics: the wall time spent inside MuJoCo's step during that trial, timed
 # in the same process on the same states (timing.csv, physics_seconds), so
 # the reference sees the trial's own contacts. Overhead = wall / physics - 1.
-#   bench/bench_sweep.sh [build-dir]
+# With "arm", the same sweep on the arm (limb: right_arm, two arm goals).
+#   bench/bench_sweep.sh [build-dir] [arm]
 set -euo pipefail
 build=${1:-build}
+limb=${2:-leg}
 limbmpc="$build/limbmpc"
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+if [ "$limb" = arm ]; then
+cat > "$T/sweep.yaml" <<'YAML'
+limb: right_arm
+protocol: {hold_time: 2.0, settle_time: 1.0}
+sweep:
+  goals: [{name: up, q: [0.3, 0.5]}, {name: bend, q: [0.25, 0.7]}]
+  variations:
+    - name: k
+      options:
+        - {name: k1000}
+        - name: k2000
+          set: {"paddles[0].stiffness": 2000, "paddles[1].stiffness": 2000}
+    - name: mass
+      options: [{name: m100}, {name: m115, set: {model.mass_scale: 1.15}}]
+YAML
+else
 cat > "$T/sweep.yaml" <<'YAML'
 protocol: {hold_time: 2.0, settle_time: 1.0}
 sweep:
@@ -23,13 +41,14 @@ sweep:
     - name: mass
       options: [{name: m100}, {name: m115, set: {model.mass_scale: 1.15}}]
 YAML
+fi
 wall() { local s e; s=$(date +%s.%N); "$@" >/dev/null 2>&1; e=$(date +%s.%N); echo "$e - $s" | bc -l; }
 one=$(wall "$limbmpc" run "$T/sweep.yaml" --jobs 1 --out "$T/one")
 two=$(wall "$limbmpc" run "$T/sweep.yaml" --jobs 2 --out "$T/two")
-python3 - "$T" "$one" "$two" <<'PY'
+LIMB=$limb python3 - "$T" "$one" "$two" <<'PY'
 import csv, os, sys
 T, one, two = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
-print(f"8-trial sweep: --jobs 1 {one:.2f} s, --jobs 2 {two:.2f} s, speed-up {one / two:.2f}x (nproc {os.cpu_count()})")
+print(f"8-trial sweep ({os.environ.get('LIMB', 'leg')}): --jobs 1 {one:.2f} s, --jobs 2 {two:.2f} s, speed-up {one / two:.2f}x (nproc {os.cpu_count()})")
 for run in ("one", "two"):
     rows = list(csv.DictReader(open(os.path.join(T, run, "timing.csv"))))
     print(f"--jobs {1 if run == 'one' else 2}: {'trial':20s} {'wall_s':>8s} {'physics_s':>10s} {'steps':>7s} {'us/step':>8s} {'overhead':>9s}")
