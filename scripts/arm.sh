@@ -28,7 +28,7 @@ build/limbmpc run configs/arm_goal_map.yaml --dry-run | awk -F'\t' 'NR > 2 && $3
   while read -r id q0 q1; do
     goal=${id%-paper}
     build/limbmpc hold --config configs/arm.yaml --q "$q0,$q1" --seconds 5 > "$out/holds/$goal.json" || true
-    build/limbmpc render --config configs/arm.yaml --q "$q0,$q1" --out "$out/poses/$goal.png" 2> /dev/null
+    build/limbmpc render --config configs/arm.yaml --q "$q0,$q1" --time 0 --out "$out/poses/$goal.png" 2> /dev/null
   done
 end=$(date +%s)
 

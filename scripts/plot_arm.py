@@ -132,16 +132,23 @@ def main(out):
         out_cells = []
         for g in GROUPS:
             r = cells.get((name, g))
-            out_cells.append("-" if r is None else outcome(r) + (f" ({r['failure']})" if r["failure"] else ""))
+            if r is None:
+                out_cells.append("-")
+            elif outcome(r) == "unreachable":
+                out_cells.append("unreachable (a paddle would pull)" if "pull" in r["unreachable_reason"] else
+                                 f"unreachable ({r['unreachable_reason']})")
+            else:
+                out_cells.append(outcome(r) + (f" ({r['failure']})" if r["failure"] else ""))
         lines.append(f"| {name} | {q0:g} | {q1:g} | {fn[0]:.1f} | {fn[1]:.1f} | " + " | ".join(out_cells) + " |")
     below = {g: [n for n in goals if min(hold_by_goal[n]) < F_BREAK[g]] for g in GROUPS}
     lines += ["", "## What the failures have in common", ""]
     for g in GROUPS:
         failed = [n for n in goals if (n, g) in cells and outcome(cells[(n, g)]) == "failure"]
         inside = [n for n in failed if n in below[g]]
-        lines.append(f"- {g}: {len(failed)} failures; {len(inside)} of them at goals where a paddle must press with less "
-                     f"than its floor of {F_BREAK[g]:g} N ({len(below[g])} such goals), "
-                     f"{sum(min(hold_by_goal[n]) < 0 for n in failed)} where one would have to pull.")
+        unreachable = [n for n in goals if (n, g) in cells and outcome(cells[(n, g)]) == "unreachable"]
+        lines.append(f"- {g}: {len(unreachable)} goals unreachable (a paddle would have to pull; not run), "
+                     f"{len(failed)} failures, {len(inside)} of them at goals where a paddle must press with less "
+                     f"than the floor of {F_BREAK[g]:g} N ({', '.join(inside) or 'none'}).")
     with open(os.path.join(out, "goal_map.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
 
@@ -165,7 +172,8 @@ def main(out):
     with open(os.path.join(out, "table1.md"), "w") as f:
         f.write("\n".join(t) + "\n")
 
-    # Every goal pose, cropped to the arm (the side camera sees the whole body).
+    # Every goal pose as placed (t = 0, before any physics step), cropped to
+    # the arm (the side camera sees the whole body).
     names = list(goals)
     cols = 5
     fig, axes = plt.subplots((len(names) + cols - 1) // cols, cols, figsize=(3.2 * cols, 2.3 * ((len(names) + cols - 1) // cols)),
@@ -174,7 +182,7 @@ def main(out):
         ax = axes[k // cols][k % cols]
         img = mpimg.imread(os.path.join(out, "poses", name + ".png"))
         h, w = img.shape[:2]
-        ax.imshow(img[int(0.08 * h):int(0.66 * h), 0:int(0.5 * w)])
+        ax.imshow(img[0:int(0.66 * h), 0:int(0.5 * w)])
         r = cells.get((name, "paper"))
         ax.set_title(f"{name}: {outcome(r) if r else '-'} (paper)", fontsize=8)
         ax.axis("off")
