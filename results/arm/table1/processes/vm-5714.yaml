@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: a7590b06fc8fed2ca4110abb9abced623251aeb3
+git_commit: b3a6a902a89338a7038f6fcd7a709eaab170c0a2
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 27510
+pid: 5714
 threads: 2
 shard: 0/1
 sweep_hash: 5970279eb4910703
 trials: 18
-started: 2026-12-15T05:54:48Z
-ended: 2026-12-15T05:55:11Z
+started: 2026-12-15T06:09:47Z
+ended: 2026-12-15T06:10:09Z
