@@ -15,12 +15,13 @@ a=$(binary "$1"); b=$(binary "$2")
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 outputs() {
   local bin=$1 out=$2
-  "$bin" run configs/paper_table1.yaml --jobs "$(nproc)" --out "$out/t1" > /dev/null 2>&1
-  "$bin" run configs/smoke_sweep.yaml --out "$out/smoke" > /dev/null 2>&1
-  "$bin" trial --set human.preset=female_p05 --set human.passive_moments=riener_edrich --out "$out/f" > /dev/null 2>&1
-  "$bin" trial --set controller.type=kinematic --set sensing.latency=0.1 --out "$out/k" > /dev/null 2>&1
-  "$bin" hold --q 0.628,0.385 --seconds 5 | grep -v us_per_step > "$out/hold.json"
-  "$bin" model --q 0.2,-0.1 > "$out/model.json"
+  # A failing trial exits 1 but is a result like any other: compared, not fatal.
+  "$bin" run configs/paper_table1.yaml --jobs "$(nproc)" --out "$out/t1" > /dev/null 2>&1 || true
+  "$bin" run configs/smoke_sweep.yaml --out "$out/smoke" > /dev/null 2>&1 || true
+  "$bin" trial --set human.preset=female_p05 --set human.passive_moments=riener_edrich --out "$out/f" > /dev/null 2>&1 || true
+  "$bin" trial --set controller.type=kinematic --set sensing.latency=0.1 --out "$out/k" > /dev/null 2>&1 || true
+  "$bin" hold --q 0.628,0.385 --seconds 5 2> /dev/null | grep -v us_per_step > "$out/hold.json" || true
+  "$bin" model --q 0.2,-0.1 > "$out/model.json" 2> /dev/null || true
 }
 outputs "$a" "$T/a"
 outputs "$b" "$T/b"
