@@ -15,16 +15,17 @@ namespace {
 struct HoldCommandOptions {
   std::string config;
   std::vector<std::string> set;
-  std::vector<double> q = {0.2, -0.1};
+  std::vector<double> q;  // empty: the config's protocol.start
   experiment::HoldOptions hold;
 };
 
 int run_hold(HoldCommandOptions& opt) {
   const experiment::Config config = opt.config.empty() ? experiment::parse_config("", "<defaults>", opt.set)
                                                        : experiment::load_config(opt.config, opt.set);
-  if (opt.q.size() != 2) throw std::invalid_argument("--q needs two angles (thigh,shank)");
-  opt.hold.thigh = opt.q[0];
-  opt.hold.shank = opt.q[1];
+  const std::vector<double> q = opt.q.empty() ? config.protocol.start : opt.q;
+  if (q.size() != 2) throw std::invalid_argument("--q needs two angles (one per link)");
+  opt.hold.thigh = q[0];
+  opt.hold.shank = q[1];
   const sim::Scene scene = experiment::load_scene(config);
   const experiment::HoldResult r = experiment::hold_pose(scene, config, opt.hold);
   Json j;
@@ -60,7 +61,7 @@ Command add_hold_command(CLI::App& app) {
                                              "print how still it stays, as JSON");
   sub->add_option("--config", opt->config, "YAML config (defaults: the paper's setup)")->check(CLI::ExistingFile);
   sub->add_option("--set", opt->set, "Override a config key, e.g. --set scene.noslip_iterations=0");
-  sub->add_option("--q", opt->q, "Thigh and shank angles from horizontal, rad (default 0.2,-0.1)")->delimiter(',');
+  sub->add_option("--q", opt->q, "Link angles from horizontal, rad: thigh,shank or, with limb: right_arm, upper_arm,forearm (default: protocol.start, the paper's 0.2,-0.1)")->delimiter(',');
   sub->add_option("--settle", opt->hold.settle, "Seconds before measuring starts (default 1)")->check(CLI::Range(0.0, 600.0));
   sub->add_option("--seconds", opt->hold.seconds, "Seconds measured (default 60)")->check(CLI::Range(0.001, 3600.0));
   sub->footer("Exit status: 0 held, 1 MuJoCo raised a warning (the JSON says which), 2 bad input.");

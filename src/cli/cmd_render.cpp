@@ -14,7 +14,7 @@ namespace {
 struct RenderCommandOptions {
   std::string config;
   std::vector<std::string> set;
-  std::vector<double> q = {0.2, -0.1};
+  std::vector<double> q;  // empty: the config's protocol.start
   double time = 1.0;
   std::string out;
   int width = 1280, height = 720;
@@ -23,10 +23,11 @@ struct RenderCommandOptions {
 int run_render(const RenderCommandOptions& opt) {
   const experiment::Config config = opt.config.empty() ? experiment::parse_config("", "<defaults>", opt.set)
                                                        : experiment::load_config(opt.config, opt.set);
-  if (opt.q.size() != 2) throw std::invalid_argument("--q needs two angles (thigh,shank)");
+  const std::vector<double> q = opt.q.empty() ? config.protocol.start : opt.q;
+  if (q.size() != 2) throw std::invalid_argument("--q needs two angles (one per link)");
   const sim::Scene scene = experiment::load_scene(config);
   sim::World world(scene, experiment::world_config(config));
-  world.set_limb_pose(opt.q[0], opt.q[1]);
+  world.set_limb_pose(q[0], q[1]);
   experiment::place_paddles(world);
   // Let the leg settle on the paddles so that contact forces are drawn.
   const int steps = static_cast<int>(opt.time / world.model()->opt.timestep + 0.5);
@@ -36,7 +37,7 @@ int run_render(const RenderCommandOptions& opt) {
   render.height = opt.height;
   render.translucent_geoms = scene.ids().limb_visual_geoms;
   sim::render_png(world.model(), world.data(), opt.out, render);
-  std::cerr << "wrote " << opt.out << " (q = " << opt.q[0] << ", " << opt.q[1] << "; t = " << world.time() << " s)\n";
+  std::cerr << "wrote " << opt.out << " (q = " << q[0] << ", " << q[1] << "; t = " << world.time() << " s)\n";
   return kExitOk;
 }
 
@@ -47,7 +48,7 @@ Command add_render_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("render", "Render a side view of the leg held by the paddles to PNG");
   sub->add_option("--config", opt->config, "YAML config (defaults: the paper's setup)")->check(CLI::ExistingFile);
   sub->add_option("--set", opt->set, "Override a config key, e.g. --set human.preset=female_p05");
-  sub->add_option("--q", opt->q, "Thigh and shank angles from horizontal, rad (default 0.2,-0.1)")->delimiter(',');
+  sub->add_option("--q", opt->q, "Link angles from horizontal, rad: thigh,shank or, with limb: right_arm, upper_arm,forearm (default: protocol.start, the paper's 0.2,-0.1)")->delimiter(',');
   sub->add_option("--time", opt->time, "Seconds to simulate the hold before the picture (default 1)")
       ->check(CLI::Range(0.0, 600.0));
   sub->add_option("--out", opt->out, "PNG file to write")->required();
