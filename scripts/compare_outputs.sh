@@ -2,10 +2,11 @@
 # Do two limbmpc binaries give the same leg results? Runs the same set with
 # each (Table I's 18 trials, the smoke sweep, a generated body with passive
 # moments, the kinematic baseline with latency, a 5 s hold, the linear model)
-# and compares every file byte for byte, except what records the binary
-# rather than the physics: timing.csv, wall_time.json, provenance.yaml,
-# report.json, processes/, and summary.json/summary.csv's git_commit and
-# git_dirty and physics_us_per_step. Exit 0 when all match.
+# and compares every file of both byte for byte, except what records the
+# binary rather than the physics: timing.csv, wall_time.json,
+# provenance.yaml, report.json and processes/ are left out, and the
+# git_commit, git_dirty and physics_us_per_step lines of JSON files and
+# columns of CSV files are taken out before comparing. Exit 0 when all match.
 #   scripts/compare_outputs.sh OLD_REPO_OR_BINARY NEW_REPO_OR_BINARY
 # (a repository means its build/limbmpc; configs are read from this checkout).
 set -euo pipefail
@@ -26,32 +27,47 @@ outputs() {
 outputs "$a" "$T/a"
 outputs "$b" "$T/b"
 /usr/bin/python3 - "$T/a" "$T/b" <<'PY'
-import csv, json, os, sys
+import csv, io, os, sys
 a, b = sys.argv[1:3]
 skip_files = {"timing.csv", "wall_time.json", "provenance.yaml", "report.json"}
-skip_keys = {"git_commit", "git_dirty", "physics_us_per_step"}
+skip_keys = ("git_commit", "git_dirty", "physics_us_per_step")
+
+
+def files(top):
+    out = set()
+    for root, dirs, names in os.walk(top):
+        dirs[:] = [d for d in dirs if d != "processes"]
+        out |= {os.path.relpath(os.path.join(root, n), top) for n in names if n not in skip_files}
+    return out
+
+
+def text(path):
+    """The file's bytes as text, less what names the binary: JSON lines of
+    skip_keys, CSV columns of skip_keys (the rest of each row as written)."""
+    data = open(path, "rb").read().decode()
+    if path.endswith(".json"):
+        return "".join(l for l in data.splitlines(True) if not any(f'"{k}"' in l for k in skip_keys))
+    if path.endswith(".csv") and any(k in data.split("\n", 1)[0] for k in skip_keys):
+        rows = list(csv.reader(io.StringIO(data)))
+        keep = [i for i, c in enumerate(rows[0]) if c not in skip_keys]
+        out = io.StringIO()
+        csv.writer(out, lineterminator="\n").writerows([[r[i] for i in keep] for r in rows])
+        return out.getvalue()
+    return data
+
+
 same = differ = 0
-for root, dirs, files in os.walk(a):
-    dirs[:] = [d for d in dirs if d != "processes"]
-    for name in sorted(files):
-        if name in skip_files:
-            continue
-        pa = os.path.join(root, name)
-        pb = os.path.join(b, os.path.relpath(pa, a))
-        if not os.path.exists(pb):
-            print("missing in the second:", os.path.relpath(pa, a)); differ += 1; continue
-        if name == "summary.json":
-            ja, jb = json.load(open(pa)), json.load(open(pb))
-            ok = {k: v for k, v in ja.items() if k not in skip_keys} == {k: v for k, v in jb.items() if k not in skip_keys}
-        elif name == "summary.csv":
-            ra, rb = list(csv.DictReader(open(pa))), list(csv.DictReader(open(pb)))
-            strip = lambda rows: [{k: v for k, v in r.items() if k not in skip_keys} for r in rows]
-            ok = strip(ra) == strip(rb)
-        else:
-            ok = open(pa, "rb").read() == open(pb, "rb").read()
-        same += ok; differ += not ok
-        if not ok:
-            print("differs:", os.path.relpath(pa, a))
+for rel in sorted(files(a) | files(b)):
+    pa, pb = os.path.join(a, rel), os.path.join(b, rel)
+    if not (os.path.exists(pa) and os.path.exists(pb)):
+        print("only in one:", rel)
+        differ += 1
+        continue
+    ok = text(pa) == text(pb)
+    same += ok
+    differ += not ok
+    if not ok:
+        print("differs:", rel)
 print(f"{same} files the same, {differ} different")
 sys.exit(1 if differ else 0)
 PY

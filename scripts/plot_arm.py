@@ -149,6 +149,19 @@ def main(out):
         lines.append(f"- {g}: {len(unreachable)} goals unreachable (a paddle would have to pull; not run), "
                      f"{len(failed)} failures, {len(inside)} of them at goals where a paddle must press with less "
                      f"than the floor of {F_BREAK[g]:g} N ({', '.join(inside) or 'none'}).")
+    lines += ["", "## Cost", "",
+              "Each trial's wall time over the wall time inside MuJoCo's step in that trial (timing.csv, measured in",
+              "the same process): the MPC, sensing, bookkeeping and files.", "",
+              "| sweep | trials run | all trials together | per trial, median | per trial, largest | largest of trials over 10 s simulated |",
+              "|---|---|---|---|---|---|"]
+    for sweep in ("goal_map", "table1"):
+        # Trials not run (unreachable goals) have no physics and no overhead.
+        timing = [r for r in read_csv(os.path.join(out, sweep, "timing.csv")) if num(r["physics_seconds"]) > 0]
+        over = sorted(num(r["overhead"]) for r in timing)
+        total = sum(num(r["wall_seconds"]) for r in timing) / sum(num(r["physics_seconds"]) for r in timing) - 1
+        long_ = [num(r["overhead"]) for r in timing if int(r["physics_steps"]) > 10000]
+        lines.append(f"| {sweep} | {len(timing)} | {100 * total:+.1f} % | {100 * over[len(over) // 2]:+.1f} % | "
+                     f"{100 * over[-1]:+.1f} % | {100 * max(long_):+.1f} % |")
     with open(os.path.join(out, "goal_map.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
 

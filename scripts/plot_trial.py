@@ -18,12 +18,14 @@ def main(trial, dst):
     summary = read_json(os.path.join(trial, "summary.json"))
     t = [num(r["time"]) for r in rows]
     col = lambda k: [num(r[k]) for r in rows]  # noqa: E731
+    # The limb's link names, from the columns (thigh, shank; upper_arm, forearm).
+    links = [c[2:] for c in rows[0] if c.startswith("q_")][:2] if rows else ["thigh", "shank"]
     fig, axes = plt.subplots(3, 1, figsize=(7.5, 8.0), dpi=110, sharex=True)
     ax = axes[0]
-    ax.plot(t, col("q_thigh"), label="thigh", color="tab:blue")
-    ax.plot(t, col("q_shank"), label="shank", color="tab:orange")
-    ax.plot(t, col("qdes_thigh"), ls="--", lw=0.8, color="tab:blue", label="active waypoint (thigh)")
-    ax.plot(t, col("qdes_shank"), ls="--", lw=0.8, color="tab:orange", label="active waypoint (shank)")
+    for name, color in zip(links, ("tab:blue", "tab:orange")):
+        ax.plot(t, col(f"q_{name}"), label=name, color=color)
+    for name, color in zip(links, ("tab:blue", "tab:orange")):
+        ax.plot(t, col(f"qdes_{name}"), ls="--", lw=0.8, color=color, label=f"active waypoint ({name})")
     ax.set_ylabel("angle from horizontal (rad)")
     ax.legend(fontsize=7, ncol=2)
     ax.set_title(f"{summary['id']}: success {summary['success']}, R² {fmt(summary['mean_r2'], 4)}, "
@@ -39,16 +41,16 @@ def main(trial, dst):
                                xytext=(2, 2), textcoords="offset points")
                 last = r["phase"]
     ax = axes[1]
-    for name, color in (("thigh", "tab:blue"), ("shank", "tab:orange")):
+    for name, color in zip(links, ("tab:blue", "tab:orange")):
         fx, fz = col(f"f_{name}_x"), col(f"f_{name}_z")
         ax.plot(t, [(a * a + b * b) ** 0.5 for a, b in zip(fx, fz)], color=color, label=f"|f| {name} paddle")
         ax.plot(t, col(f"fn_{name}"), color=color, ls=":", lw=0.9, label=f"normal {name}")
     ax.axhline(150, color="tab:red", lw=0.8, label="f_discomfort")
     ax.axhline(5, color="tab:red", lw=0.8, ls="--", label="f_break")
-    ax.set_ylabel("paddle force on the leg (N)")
+    ax.set_ylabel("paddle force on the " + ("leg" if links[0] == "thigh" else "arm") + " (N)")
     ax.legend(fontsize=7, ncol=3)
     ax = axes[2]
-    for name, color in (("thigh", "tab:blue"), ("shank", "tab:orange")):
+    for name, color in zip(links, ("tab:blue", "tab:orange")):
         ax.plot(t, [100 * v for v in col(f"slip_{name}")], color=color, label=f"slip {name} (paddle along link)")
         ax.plot(t, [100 * v for v in col(f"contact_shift_{name}")], color=color, ls=":", lw=0.9,
                 label=f"contact-point shift {name}")

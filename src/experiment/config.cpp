@@ -298,7 +298,7 @@ Config read_config(const YAML::Node& root, const std::string& name, bool check_m
   if (sim::find_limb(config.limb) == nullptr)
     top.fail("limb", "'" + config.limb + "' is not a limb limbmpc knows (" + sim::limb_names() + ")");
   {
-    LimbDefaults d = limb_defaults(config.limb);
+    const LimbDefaults d = limb_defaults(config.limb);
     config.paddles = d.paddles;
     config.protocol.start = d.start;
     config.protocol.goal = d.goal;
@@ -465,17 +465,8 @@ void set_override(YAML::Node& root, const std::string& path, const YAML::Node& v
   // A list the file does not spell out is taken from the built-in defaults
   // of the config's limb, so that paddles[1].stiffness=500 works on an
   // empty config (and names the arm's forearm on `limb: right_arm`).
-  static const YAML::Node leg_defaults = YAML::Load(dump_config(Config{}));
-  static const YAML::Node arm_defaults = [] {
-    Config arm;
-    arm.limb = sim::right_arm().name;
-    const LimbDefaults d = limb_defaults(arm.limb);
-    arm.paddles = d.paddles;
-    arm.protocol.start = d.start;
-    arm.protocol.goal = d.goal;
-    arm.controller.mpc.limits.joint = d.joint_limits;
-    return YAML::Load(dump_config(arm));
-  }();
+  static const YAML::Node leg_defaults = YAML::Load(dump_config(default_config(sim::right_leg().name)));
+  static const YAML::Node arm_defaults = YAML::Load(dump_config(default_config(sim::right_arm().name)));
   const YAML::Node limb = lookup(root, "limb");
   const bool arm = limb.IsDefined() && limb.IsScalar() && limb.Scalar() == sim::right_arm().name;
   YAML::Node fallback = arm ? arm_defaults : leg_defaults;
@@ -557,15 +548,29 @@ std::vector<std::string> overrides_from_file(const std::string& path) {
   return out;
 }
 
+void apply_overrides(YAML::Node& root, const std::vector<std::string>& assignments) {
+  const auto sets_limb = [](const std::string& a) { return a.rfind("limb=", 0) == 0; };
+  for (const auto& a : assignments)
+    if (sets_limb(a)) apply_override(root, a);
+  for (const auto& a : assignments)
+    if (!sets_limb(a)) apply_override(root, a);
+}
+
+Config default_config(const std::string& limb) {
+  YAML::Node root(YAML::NodeType::Map);
+  root["limb"] = limb;
+  return read_config(root, "<defaults>", /*check_movement=*/false);
+}
+
 Config load_config(const std::string& path, const std::vector<std::string>& overrides, bool check_movement) {
   YAML::Node root = yaml::load_file(path);
-  for (const auto& o : overrides) apply_override(root, o);
+  apply_overrides(root, overrides);
   return read_config(root, path, check_movement);
 }
 
 Config parse_config(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
   YAML::Node root = yaml::load_string(text, name);
-  for (const auto& o : overrides) apply_override(root, o);
+  apply_overrides(root, overrides);
   return read_config(root, name);
 }
 

@@ -135,6 +135,13 @@ std::string movement_problem(const ProtocolConfig& protocol);
 
 // Applies one override to a YAML tree; throws yaml::ConfigError if malformed.
 void apply_override(YAML::Node& root, const std::string& assignment);
+// Applies them all, any "limb=" first: the limb decides the defaults an
+// index into a list (paddles[1].stiffness) starts from, whatever the order.
+void apply_overrides(YAML::Node& root, const std::vector<std::string>& assignments);
+
+// Every default of a config for this limb (limb_defaults, and the paper
+// ragdoll's nominal links of that limb), as read from an empty file.
+Config default_config(const std::string& limb);
 
 // A config file as overrides ("dotted.key=value", one per leaf; lists whole),
 // to lay it over another config (--with). The file is validated on its own

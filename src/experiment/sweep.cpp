@@ -174,7 +174,7 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   const auto load = [&] {
     YAML::Node root = yaml::load_string(text, name);
     if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-    for (const auto& o : overrides) apply_override(root, o);
+    apply_overrides(root, overrides);
     return root;
   };
   // The config without its sweep section, and that section.
@@ -187,6 +187,12 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   const YAML::Node root = load();
   Reader top(root, name);
   Reader sweep = top.map("sweep");
+  // goal_grid's keys and its hyperextension filter are the leg's (the
+  // knee's limit); another limb lists its goals.
+  if (const YAML::Node limb = static_cast<const YAML::Node&>(root)["limb"];
+      sweep.has("goal_grid") && limb && limb.IsScalar() && limb.Scalar() != sim::right_leg().name)
+    sweep.fail("goal_grid", "is a grid of the leg's thigh and shank angles (filtered at the knee's limit); for '" +
+                                limb.Scalar() + "' list the goals in sweep.goals");
   std::vector<Goal> goals = read_goals(sweep);
   const std::vector<VariationSet> sets = read_variations(sweep);
   // group_by: one name or a list of them; a trial's group is its goal's

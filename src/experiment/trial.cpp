@@ -64,6 +64,8 @@ class TrialRunner {
 
   TrialResult run() {
     TrialResult out;
+    // Named first: a trial that ends before it moves still speaks of its limb.
+    out.link_names = world_.scene().ids().limb->link_names;
     TrialMetrics& m = out.metrics;
     const limb::JointVector start = joints(config_.protocol.start), goal = joints(config_.protocol.goal);
     m.allowed_time = allowed_time(config_.protocol);
@@ -145,7 +147,6 @@ class TrialRunner {
     // the true state; the stage starts here, its delay line full of now.
     if (sensed_on_) sensing_.reset(reading_);
     out.sensed = sensed_on_;
-    out.link_names = world_.scene().ids().limb->link_names;
     const std::unique_ptr<mpc::LimbController> made = mpc::make_controller(
         config_.controller.type, mpc::ControllerContext{model_.params(), config_.controller.mpc, hooks_.qp_record});
     mpc::LimbController& controller = *made;

@@ -53,7 +53,12 @@ TEST(ArmTrial, TheDefaultArmTrialMeetsThePapersThresholds) {
 TEST(ArmTrial, AGoalThatNeedsAPullingPaddleIsUnreachable) {
   const Config config =
       parse_config("limb: right_arm\nprotocol: {goal: [0.9, 1.9], skip_unreachable: true}\n", "arm.yaml");
-  const TrialMetrics m = run_trial(load_scene(config), config).metrics;
+  const TrialResult result = run_trial(load_scene(config), config);
+  const TrialMetrics& m = result.metrics;
+  // A trial that ends before it moves still names the arm's links.
+  const std::string csv = steps_csv_text(result);
+  EXPECT_EQ(csv.rfind("time,phase,waypoint,q_upper_arm,q_forearm,", 0), 0u) << csv.substr(0, 80);
+  EXPECT_TRUE(summary_json(result, TrialMeta{}).contains("r2_lift_forearm"));
   EXPECT_FALSE(m.reachable);
   EXPECT_FALSE(m.success);
   EXPECT_NE(m.unreachable_reason.find("needs the forearm paddle to pull (normal force -8."), std::string::npos)
@@ -77,11 +82,13 @@ TEST(ArmConfig, LegSettingsAndUnknownLimbsAreRefusedWithFileLineAndKey) {
   EXPECT_EQ(config_error("limb: right_arm\ncontroller:\n  limits: {elbow: [0.02, 2.5]}\n"), "");
   // Passive moments are a model of the leg's joints.
   const std::string passive = config_error("limb: right_arm\nhuman: {preset: female_p50, passive_moments: andersen}\n");
+  EXPECT_NE(passive.find("arm.yaml:2:"), std::string::npos) << passive;
   EXPECT_NE(passive.find("human.passive_moments"), std::string::npos) << passive;
   EXPECT_NE(passive.find("right_arm"), std::string::npos) << passive;
   // Paddles name the arm's links.
   const std::string paddles = config_error("limb: right_arm\npaddles: [{link: thigh, distance: 0.1}]\n");
-  EXPECT_NE(paddles.find("paddles"), std::string::npos) << paddles;
+  EXPECT_NE(paddles.find("arm.yaml:2:"), std::string::npos) << paddles;
+  EXPECT_NE(paddles.find("names no link of leg.links ('thigh')"), std::string::npos) << paddles;
 }
 
 TEST(ArmConfig, TheArmsDefaultsAndAResolvedConfigThatReadsBackTheSame) {
@@ -96,6 +103,15 @@ TEST(ArmConfig, TheArmsDefaultsAndAResolvedConfigThatReadsBackTheSame) {
   EXPECT_EQ(stiff.paddles[1].link, "forearm");
   EXPECT_DOUBLE_EQ(stiff.paddles[1].stiffness, 500.0);
   EXPECT_DOUBLE_EQ(stiff.paddles[1].distance, 0.13);
+  // Whatever the order of --set, the limb is set first; leg.links[i] is the arm's link.
+  const Config reordered = parse_config("", "arm.yaml", {"paddles[1].stiffness=500", "limb=right_arm", "leg.links[1].mass=2"});
+  EXPECT_EQ(reordered.paddles[1].link, "forearm");
+  EXPECT_DOUBLE_EQ(reordered.paddles[1].stiffness, 500.0);
+  EXPECT_EQ(reordered.leg.links[1].name, "forearm");
+  EXPECT_DOUBLE_EQ(reordered.leg.links[1].mass, 2.0);
+  // The resolved text reads back to the same config.
+  EXPECT_EQ(dump_config(parse_config(dump_config(arm), "resolved.yaml")), dump_config(arm));
+  EXPECT_EQ(dump_config(parse_config(dump_config(reordered), "resolved.yaml")), dump_config(reordered));
   // A leg config says nothing of limbs (its text, hash and ids are as before).
   EXPECT_EQ(config_identity(parse_config("", "leg.yaml")).find("limb:"), std::string::npos);
   const std::string text = config_identity(arm);
@@ -109,6 +125,14 @@ TEST(ArmSweep, ASweepMovesOneLimb) {
     FAIL() << "a sweep varying the limb was accepted";
   } catch (const yaml::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("one limb"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("s.yaml:5:"), std::string::npos) << e.what();
+  }
+  try {
+    expand_sweep_text("limb: right_arm\nsweep:\n  goal_grid: {thigh: [0.3], shank: [0.5]}\n", "s.yaml", {});
+    FAIL() << "a leg grid was accepted for the arm";
+  } catch (const yaml::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sweep.goal_grid"), std::string::npos) << e.what();
   }
   const Sweep arm = expand_sweep_text("limb: right_arm\nsweep:\n  goals: [[0.5, 0.9], [0.7, 1.2]]\n", "s.yaml", {});
   ASSERT_EQ(arm.trials.size(), 2u);

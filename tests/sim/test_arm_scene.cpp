@@ -161,8 +161,8 @@ TEST(ArmScene, TheTrunkRestsOnFiveSupportsAndTheArmOnThePaddlesAlone) {
     // is a hundredth of a radian. The trial settles it before it starts.
     Measurement now;
     w.measure(now);
-    EXPECT_NEAR(now.q[0], 0.15, 0.03) << scene.path();
-    EXPECT_NEAR(now.q[1], 0.35, 0.03) << scene.path();
+    EXPECT_NEAR(now.q[0], 0.15, 0.025) << scene.path();
+    EXPECT_NEAR(now.q[1], 0.35, 0.025) << scene.path();
     EXPECT_FALSE(w.faulted()) << w.fault();
   }
 }
