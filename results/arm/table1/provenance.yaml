@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: b3a6a902a89338a7038f6fcd7a709eaab170c0a2
+git_commit: f24abab6188b4576aa8d412cf279b528de9d8735
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 5714
+pid: 22050
 threads: 2
 shard: 0/1
 sweep_hash: 5970279eb4910703
 trials: 18
-started: 2026-12-15T06:09:47Z
-ended: 2026-12-15T06:10:09Z
+started: 2026-12-15T06:31:27Z
+ended: 2026-12-15T06:31:52Z
