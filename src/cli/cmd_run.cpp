@@ -46,8 +46,9 @@ Command add_run_command(CLI::App& app) {
   return {sub, [opt, shard, with] {
             if (!shard->empty()) parse_shard(*shard, *opt);
             std::vector<std::string> all;
+            const std::string base_limb = experiment::limb_of(opt->config, opt->overrides);
             for (const std::string& file : *with) {
-              const std::vector<std::string> o = experiment::overrides_from_file(file);
+              const std::vector<std::string> o = experiment::overrides_from_file(file, base_limb);
               all.insert(all.end(), o.begin(), o.end());
             }
             all.insert(all.end(), opt->overrides.begin(), opt->overrides.end());

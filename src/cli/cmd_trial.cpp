@@ -32,8 +32,9 @@ struct TrialOptions {
 
 int run_trial_command(const TrialOptions& opt) {
   std::vector<std::string> overrides;
+  const std::string base_limb = experiment::limb_of(opt.config, opt.set);
   for (const std::string& file : opt.with) {
-    const std::vector<std::string> o = experiment::overrides_from_file(file);
+    const std::vector<std::string> o = experiment::overrides_from_file(file, base_limb);
     overrides.insert(overrides.end(), o.begin(), o.end());
   }
   overrides.insert(overrides.end(), opt.set.begin(), opt.set.end());

@@ -535,13 +535,26 @@ void flatten(const YAML::Node& node, const std::string& prefix, const Config& re
 
 }  // namespace
 
-std::vector<std::string> overrides_from_file(const std::string& path) {
-  const YAML::Node root = yaml::load_file(path);
+std::string limb_of(const std::string& path, const std::vector<std::string>& overrides) {
+  std::string limb;
+  if (!path.empty()) {
+    const YAML::Node root = yaml::load_file(path);
+    if (root.IsMap() && root["limb"] && root["limb"].IsScalar()) limb = root["limb"].Scalar();
+  }
+  for (const std::string& o : overrides)
+    if (o.rfind("limb=", 0) == 0) limb = o.substr(5);
+  return limb;
+}
+
+std::vector<std::string> overrides_from_file(const std::string& path, const std::string& base_limb) {
+  YAML::Node root = yaml::load_file(path);
   if (root.IsMap() && root["sweep"])
     throw yaml::ConfigError(yaml::location(root["sweep"], path) + ": sweep: a file laid over a config (--with) cannot "
                             "have a sweep section");
   // Its own errors, with its name and lines; it may set a start without a
   // goal, which the config it is laid over then gives.
+  // Read as the base's limb (laid over it, the file says the same).
+  if (!base_limb.empty() && root.IsMap() && !static_cast<const YAML::Node&>(root)["limb"]) root["limb"] = base_limb;
   const Config resolved = read_config(root, path, /*check_movement=*/false);
   std::vector<std::string> out;
   if (root.IsMap()) flatten(root, "", resolved, out);

@@ -146,7 +146,14 @@ Config default_config(const std::string& limb);
 // A config file as overrides ("dotted.key=value", one per leaf; lists whole),
 // to lay it over another config (--with). The file is validated on its own
 // first, so its errors name it; a sweep section is refused.
-std::vector<std::string> overrides_from_file(const std::string& path);
+// A file that does not say `limb` is validated for `base_limb` (the limb of
+// the config it is laid over; "" for the default), so an arm-only key
+// (controller.limits.elbow) is accepted over an arm config.
+std::vector<std::string> overrides_from_file(const std::string& path, const std::string& base_limb = "");
+
+// The limb a config file (or "" for none) and its --set overrides name,
+// read without validating anything else; "" when neither says.
+std::string limb_of(const std::string& path, const std::vector<std::string>& overrides);
 
 // Sets `value` at a dotted path such as "paddles[1].stiffness", as --set
 // does; the value keeps the positions it has (a sweep's variations keep

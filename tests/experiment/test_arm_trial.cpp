@@ -10,6 +10,7 @@
 #include "experiment/sweep.hpp"
 #include "experiment/trial.hpp"
 #include "experiment/trial_output.hpp"
+#include "support/run_command.hpp"
 
 namespace limbmpc::experiment {
 namespace {
@@ -116,6 +117,24 @@ TEST(ArmConfig, TheArmsDefaultsAndAResolvedConfigThatReadsBackTheSame) {
   EXPECT_EQ(config_identity(parse_config("", "leg.yaml")).find("limb:"), std::string::npos);
   const std::string text = config_identity(arm);
   EXPECT_EQ(text.rfind("limb: right_arm\n", 0), 0u);
+}
+
+// A --with file is read for the limb of the config it is laid over.
+TEST(ArmConfig, AWithFileIsReadForTheBasesLimb) {
+  testing::TempDir dir;
+  testing::write_text(dir / "elbow.yaml", "controller:\n  limits: {elbow: [0.05, 2.5]}\n");
+  const std::string file = (dir / "elbow.yaml").string();
+  const std::vector<std::string> o = overrides_from_file(file, "right_arm");
+  const Config arm = parse_config("limb: right_arm\n", "arm.yaml", o);
+  EXPECT_DOUBLE_EQ(arm.controller.mpc.limits.joint[1].first, 0.05);
+  EXPECT_EQ(limb_of("", {"limb=right_arm"}), "right_arm");
+  try {
+    overrides_from_file(file, "");
+    FAIL() << "an elbow limit was accepted over the leg";
+  } catch (const yaml::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("elbow.yaml:2:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("controller.limits.elbow: unknown key"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ArmSweep, ASweepMovesOneLimb) {
