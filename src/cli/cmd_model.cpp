@@ -53,7 +53,7 @@ Json per_contact(const V& v) {
 // chain the paddles are placed with: MuJoCo's masses and centres of mass,
 // shank = shin + foot, contact radii by ray casts).
 limb::LimbParams simulated_leg_at(const experiment::Config& config, const std::vector<double>& q) {
-  if (q.size() != 2) throw std::invalid_argument("--q needs 2 angles (thigh,shank) with --world, got " + std::to_string(q.size()));
+  if (q.size() != 2) throw std::invalid_argument("--q needs 2 angles (one per link) with --world, got " + std::to_string(q.size()));
   const sim::Scene scene = experiment::load_scene(config);
   sim::World world(scene, experiment::world_config(config));
   world.set_limb_pose(q[0], q[1]);

@@ -131,7 +131,8 @@ std::string dump(const Config& c, bool derived) {
     << "  passive_scale: " << n(h.passive_scale) << "\n";
   s << "leg:\n  gravity: " << n(c.leg.gravity) << "\n";
   const bool links = derived || c.leg.links_given;
-  s << (links ? "  links:\n" : "  # links: the person's nominal leg (human)\n");
+  s << (links ? std::string("  links:\n")
+                : "  # links: the person's nominal " + limb_description(c).noun + " (human)\n");
   for (const auto& l : links ? c.leg.links : std::vector<limb::LinkParams>{})
     s << "    - {name: " << quote(l.name) << ", length: " << n(l.length) << ", mass: " << n(l.mass)
       << ", radius: " << n(l.radius) << ", com_fraction: " << n(l.com_fraction) << "}\n";
