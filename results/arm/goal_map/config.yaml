@@ -51,7 +51,7 @@ human:
   passive_scale: 1
 leg:
   gravity: 9.81
-  # links: the person's nominal leg (human)
+  # links: the person's nominal arm (human)
 paddles:
   - {link: "upper_arm", distance: 0.145, stiffness: 1000, damping: 600}
   - {link: "forearm", distance: 0.13, stiffness: 1000, damping: 600}

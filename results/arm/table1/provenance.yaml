@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: f24abab6188b4576aa8d412cf279b528de9d8735
+git_commit: 75040d8a096c2412d3babb42fbfbf85f8099f5fa
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 22050
+pid: 27846
 threads: 2
 shard: 0/1
 sweep_hash: 5970279eb4910703
 trials: 18
-started: 2026-12-15T06:31:27Z
-ended: 2026-12-15T06:31:52Z
+started: 2026-12-15T07:01:18Z
+ended: 2026-12-15T07:01:48Z
