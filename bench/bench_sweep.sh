@@ -12,26 +12,19 @@ build=${1:-build}
 limb=${2:-leg}
 limbmpc="$build/limbmpc"
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+# The same sweep for either limb: only the limb line and the two goals differ.
 if [ "$limb" = arm ]; then
-cat > "$T/sweep.yaml" <<'YAML'
-limb: right_arm
-protocol: {hold_time: 2.0, settle_time: 1.0}
-sweep:
-  goals: [{name: up, q: [0.3, 0.5]}, {name: bend, q: [0.25, 0.7]}]
-  variations:
-    - name: k
-      options:
-        - {name: k1000}
-        - name: k2000
-          set: {"paddles[0].stiffness": 2000, "paddles[1].stiffness": 2000}
-    - name: mass
-      options: [{name: m100}, {name: m115, set: {model.mass_scale: 1.15}}]
-YAML
+  limb_line='limb: right_arm'
+  goals='[{name: up, q: [0.3, 0.5]}, {name: bend, q: [0.25, 0.7]}]'
 else
-cat > "$T/sweep.yaml" <<'YAML'
+  limb_line=''
+  goals='[{name: up, q: [0.30, 0.05]}, {name: bend, q: [0.28, -0.18]}]'
+fi
+cat > "$T/sweep.yaml" <<YAML
+$limb_line
 protocol: {hold_time: 2.0, settle_time: 1.0}
 sweep:
-  goals: [{name: up, q: [0.30, 0.05]}, {name: bend, q: [0.28, -0.18]}]
+  goals: $goals
   variations:
     - name: k
       options:
@@ -41,7 +34,6 @@ sweep:
     - name: mass
       options: [{name: m100}, {name: m115, set: {model.mass_scale: 1.15}}]
 YAML
-fi
 wall() { local s e; s=$(date +%s.%N); "$@" >/dev/null 2>&1; e=$(date +%s.%N); echo "$e - $s" | bc -l; }
 one=$(wall "$limbmpc" run "$T/sweep.yaml" --jobs 1 --out "$T/one")
 two=$(wall "$limbmpc" run "$T/sweep.yaml" --jobs 2 --out "$T/two")

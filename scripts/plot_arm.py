@@ -21,17 +21,10 @@ import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 from limbmpc_files import fmt, num, read_csv, read_json  # noqa: E402
+from plot_goal_map import outcome  # noqa: E402  (one word per trial, as the leg's maps)
 
 GROUPS = ["paper", "f_break1", "beyond"]
 F_BREAK = {"paper": 5.0, "f_break1": 1.0, "beyond": 1.0}  # N, Eq. 13's floor in each group
-
-
-def outcome(r):
-    if r.get("reachable", "true") == "false":
-        return "unreachable"
-    if r["success"] != "true":
-        return "failure"
-    return "held" if r.get("held_goal", "true") == "true" else "success"
 
 
 def normal_force(force, angle):
