@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <tuple>
 
@@ -465,11 +466,14 @@ void set_override(YAML::Node& root, const std::string& path, const YAML::Node& v
   // A list the file does not spell out is taken from the built-in defaults
   // of the config's limb, so that paddles[1].stiffness=500 works on an
   // empty config (and names the arm's forearm on `limb: right_arm`).
-  static const YAML::Node leg_defaults = YAML::Load(dump_config(default_config(sim::right_leg().name)));
-  static const YAML::Node arm_defaults = YAML::Load(dump_config(default_config(sim::right_arm().name)));
+  static const std::map<std::string, YAML::Node> defaults = [] {
+    std::map<std::string, YAML::Node> by_limb;
+    for (const sim::LimbDescription* d : sim::all_limbs()) by_limb[d->name] = YAML::Load(dump_config(default_config(d->name)));
+    return by_limb;
+  }();
   const YAML::Node limb = lookup(root, "limb");
-  const bool arm = limb.IsDefined() && limb.IsScalar() && limb.Scalar() == sim::right_arm().name;
-  YAML::Node fallback = arm ? arm_defaults : leg_defaults;
+  const bool known = limb.IsDefined() && limb.IsScalar() && defaults.count(limb.Scalar()) > 0;
+  YAML::Node fallback = defaults.at(known ? limb.Scalar() : sim::right_leg().name);
   YAML::Node node = root;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const bool last = i + 1 == parts.size();

@@ -32,12 +32,21 @@ const LimbDescription& right_arm() {
   return d;
 }
 
+const std::vector<const LimbDescription*>& all_limbs() {
+  static const std::vector<const LimbDescription*> limbs = {&right_leg(), &right_arm()};
+  return limbs;
+}
+
 const LimbDescription* find_limb(const std::string& name) {
-  for (const LimbDescription* d : {&right_leg(), &right_arm()})
+  for (const LimbDescription* d : all_limbs())
     if (d->name == name) return d;
   return nullptr;
 }
 
-std::string limb_names() { return right_leg().name + ", " + right_arm().name; }
+std::string limb_names() {
+  std::string out;
+  for (const LimbDescription* d : all_limbs()) out += (out.empty() ? "" : ", ") + d->name;
+  return out;
+}
 
 }  // namespace limbmpc::sim

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace limbmpc::sim {
 
@@ -34,6 +35,8 @@ struct LimbDescription {
 const LimbDescription& right_leg();
 // The right arm of models/supine_human_arm.xml (shoulder and elbow flexion).
 const LimbDescription& right_arm();
+// Every limb limbmpc knows, the paper's first.
+const std::vector<const LimbDescription*>& all_limbs();
 // By name ("right_leg", "right_arm"); null if there is none of that name.
 const LimbDescription* find_limb(const std::string& name);
 // The names find_limb knows, for messages: "right_leg, right_arm".
