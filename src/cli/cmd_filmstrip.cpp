@@ -82,7 +82,7 @@ int run_filmstrip(const FilmstripOptions& opt) {
   for (int k = 0; k < n; ++k) {
     const Moment& m = moments[k];
     const auto& rgb =
-        renderer.render(r.qpos_at(m.frame), panel_overlay(r.frames[m.frame], m.name, scene.ids().limb->link_names));
+        renderer.render(r.qpos_at(m.frame), panel_overlay(r.frames[m.frame], m.name, scene.ids().limb->link_names()));
     for (int y = 0; y < opt.height; ++y)
       std::memcpy(strip.data() + y * row + static_cast<std::size_t>(k) * (opt.width + kGap) * 3,
                   rgb.data() + y * panel_row, panel_row);

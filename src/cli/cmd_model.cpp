@@ -1,5 +1,6 @@
 // limbmpc model: the quasistatic model and its linearisation at one
 // configuration, as JSON.
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -37,9 +38,11 @@ Json params_json(const limb::LimbParams& p) {
                           {"com_fraction", json_number(l.com_fraction)},
                           {"radius", json_number(l.radius)}});
   j["contacts"] = Json::array();
-  for (const auto& c : p.contacts)
-    j["contacts"].push_back(
-        {{"link", p.links[c.link].name}, {"distance", json_number(c.distance)}, {"stiffness", json_matrix(c.stiffness)}});
+  for (const auto& c : p.contacts) {
+    Json contact = {{"link", p.links[c.link].name}, {"distance", json_number(c.distance)}, {"stiffness", json_matrix(c.stiffness)}};
+    if (!std::isnan(c.radius)) contact["radius"] = json_number(c.radius);  // its own, not its link's
+    j["contacts"].push_back(contact);
+  }
   return j;
 }
 
@@ -53,10 +56,13 @@ Json per_contact(const V& v) {
 // chain the paddles are placed with: MuJoCo's masses and centres of mass,
 // shank = shin + foot, contact radii by ray casts).
 limb::LimbParams simulated_leg_at(const experiment::Config& config, const std::vector<double>& q) {
-  if (q.size() != 2) throw std::invalid_argument("--q needs 2 angles (one per link) with --world, got " + std::to_string(q.size()));
+  const int links = experiment::limb_description(config).link_count();
+  if (static_cast<int>(q.size()) != links)
+    throw std::invalid_argument("--q needs " + std::to_string(links) + " angles (one per link) with --world, got " +
+                                std::to_string(q.size()));
   const sim::Scene scene = experiment::load_scene(config);
   sim::World world(scene, experiment::world_config(config));
-  world.set_limb_pose(q[0], q[1]);
+  world.set_limb_pose(limb::joint_vector(q));
   return experiment::simulated_leg(world);
 }
 

@@ -24,10 +24,13 @@ int run_render(const RenderCommandOptions& opt) {
   const experiment::Config config = opt.config.empty() ? experiment::parse_config("", "<defaults>", opt.set)
                                                        : experiment::load_config(opt.config, opt.set);
   const std::vector<double> q = opt.q.empty() ? config.protocol.start : opt.q;
-  if (q.size() != 2) throw std::invalid_argument("--q needs two angles (one per link)");
+  const sim::LimbDescription& limb = experiment::limb_description(config);
+  if (static_cast<int>(q.size()) != limb.link_count())
+    throw std::invalid_argument("--q needs " + std::to_string(limb.link_count()) + " angles, one per link (" +
+                                limb.link_list() + ")");
   const sim::Scene scene = experiment::load_scene(config);
   sim::World world(scene, experiment::world_config(config));
-  world.set_limb_pose(q[0], q[1]);
+  world.set_limb_pose(limb::joint_vector(q));
   experiment::place_paddles(world);
   // Let the leg settle on the paddles so that contact forces are drawn.
   const int steps = static_cast<int>(opt.time / world.model()->opt.timestep + 0.5);
@@ -37,7 +40,9 @@ int run_render(const RenderCommandOptions& opt) {
   render.height = opt.height;
   render.translucent_geoms = scene.ids().limb_visual_geoms;
   sim::render_png(world.model(), world.data(), opt.out, render);
-  std::cerr << "wrote " << opt.out << " (q = " << q[0] << ", " << q[1] << "; t = " << world.time() << " s)\n";
+  std::cerr << "wrote " << opt.out << " (q =";
+  for (std::size_t k = 0; k < q.size(); ++k) std::cerr << (k ? ", " : " ") << q[k];
+  std::cerr << "; t = " << world.time() << " s)\n";
   return kExitOk;
 }
 

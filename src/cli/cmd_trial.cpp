@@ -56,8 +56,7 @@ int run_trial_command(const TrialOptions& opt) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   experiment::TrialMeta meta;
   meta.identity.id = std::filesystem::path(opt.out).filename().string();
-  meta.identity.goal[0] = config.protocol.goal[0];
-  meta.identity.goal[1] = config.protocol.goal[1];
+  meta.identity.goal = config.protocol.goal;
   meta.identity.config_hash = experiment::hash_text(experiment::config_identity(config));
   // trial.yaml first: with it the folder can be re-simulated (limbmpc video, view).
   std::filesystem::create_directories(opt.out);
@@ -74,9 +73,9 @@ int run_trial_command(const TrialOptions& opt) {
     std::cerr << "limbmpc: no video: " << e.what() << '\n';
     return kExitFailure;
   }
-  const CaptionContext caption{meta.identity.id, {config.protocol.goal[0], config.protocol.goal[1]},
-                               recording.simulated_time, opt.video_settings.speed,
-                               &experiment::limb_description(config)};
+  const CaptionContext caption{meta.identity.id, config.protocol.goal, recording.simulated_time,
+                               opt.video_settings.speed, &experiment::limb_description(config),
+                               experiment::paddle_names(config)};
   const VideoTiming timing = write_trial_video(scene, config, recording, caption, opt.video_settings, opt.video);
   report_video(opt.video, recording, opt.video_settings, timing, wall);
   return status;

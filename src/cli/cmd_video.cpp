@@ -23,9 +23,10 @@ int run_video(const VideoCommandOptions& opt) {
   const experiment::TrialFolder folder = experiment::read_trial_folder(opt.trial);
   const sim::Scene scene = experiment::load_scene(folder.config);
   const experiment::Replay replay = experiment::replay_trial(scene, folder, opt.video.interval());
-  CaptionContext caption{folder.id, {folder.config.protocol.goal[0], folder.config.protocol.goal[1]},
+  CaptionContext caption{folder.id, folder.config.protocol.goal,
                          replay.recording.simulated_time, opt.video.speed,
-                         &experiment::limb_description(folder.config)};
+                         &experiment::limb_description(folder.config),
+                         experiment::paddle_names(folder.config)};
   const VideoTiming timing =
       write_trial_video(scene, folder.config, replay.recording, caption, opt.video, opt.out);
   report_video(opt.out, replay.recording, opt.video, timing, replay.wall_seconds);

@@ -29,8 +29,9 @@ int run_view(const ViewCommandOptions& opt) {
   std::cerr << "re-simulated " << folder.id << " (" << r.simulated_time << " s) in " << replay.wall_seconds
             << " s: it matches its steps.csv\n";
 
-  CaptionContext caption{folder.id, {folder.config.protocol.goal[0], folder.config.protocol.goal[1]},
-                         r.simulated_time, 1.0, &experiment::limb_description(folder.config)};
+  CaptionContext caption{folder.id, folder.config.protocol.goal,
+                         r.simulated_time, 1.0, &experiment::limb_description(folder.config),
+                         experiment::paddle_names(folder.config)};
   sim::ViewerFrames frames;
   frames.count = r.size();
   frames.interval = r.interval;

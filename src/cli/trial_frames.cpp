@@ -32,14 +32,14 @@ std::string force(const experiment::PaddleView& p) {
 }
 
 void add_arrows(const experiment::TrialFrame& frame, sim::Overlay& overlay) {
-  for (int i = 0; i < 2; ++i) {
+  for (std::size_t i = 0; i < frame.paddles.size(); ++i) {
     const experiment::PaddleView& p = frame.paddles[i];
     if (!p.contact) continue;
     // The force the paddle applies to the leg, drawn pushing at the contact.
     sim::Arrow a;
     a.to = p.point;
     for (int k = 0; k < 3; ++k) a.from[k] = p.point[k] - kMetresPerNewton * p.force[k];
-    a.rgba = kArrow[i];
+    a.rgba = kArrow[i % kArrow.size()];
     overlay.arrows.push_back(a);
   }
 }
@@ -58,24 +58,38 @@ sim::Overlay frame_overlay(const experiment::TrialFrame& f, const CaptionContext
   sim::Overlay o;
   add_arrows(f, o);
   const sim::LimbDescription& limb = *c.limb;
-  const std::string a = label(limb.link_names[0]), b = label(limb.link_names[1]);
-  o.labels = "Time\nPhase\n" + a + "\n" + b + "\n" + label(limb.joint_names[1]) + "\n" + a + " paddle\n" + b + " paddle";
-  o.values = printf_string("%.2f s of %.2f", f.time, c.simulated_time) + "\n" + experiment::to_string(f.phase) +
-             "\n" + angle(f.q[0]) + "\n" + angle(f.q[1]) + "\n" + angle(f.q[1] - f.q[0]) + "\n" +
-             force(f.paddles[0]) + "\n" + force(f.paddles[1]);
-  o.title = c.trial_id + printf_string("\nghost: the goal (%.3f, %.3f) rad", c.goal[0], c.goal[1]) +
+  // Each link's angle, each later joint's relative angle, each paddle's force.
+  o.labels = "Time\nPhase";
+  o.values = printf_string("%.2f s of %.2f", f.time, c.simulated_time) + "\n" + experiment::to_string(f.phase);
+  for (int k = 0; k < limb.link_count() && k < f.q.size(); ++k) {
+    o.labels += "\n" + label(limb.links[k].name);
+    o.values += "\n" + angle(f.q[k]);
+  }
+  for (int k = 1; k < limb.link_count() && k < f.q.size(); ++k) {
+    o.labels += "\n" + label(limb.links[k].joint_name);
+    o.values += "\n" + angle(f.q[k] - f.q[k - 1]);
+  }
+  for (std::size_t i = 0; i < f.paddles.size() && i < c.paddle_names.size(); ++i) {
+    o.labels += "\n" + label(c.paddle_names[i]) + " paddle";
+    o.values += "\n" + force(f.paddles[i]);
+  }
+  std::string goal;
+  for (std::size_t k = 0; k < c.goal.size(); ++k) goal += (k ? ", " : "") + printf_string("%.3f", c.goal[k]);
+  o.title = c.trial_id + "\nghost: the goal (" + goal + ") rad" +
             "\narrows: paddle forces on the " + limb.noun + ", 0.25 m per 100 N";
   if (c.speed != 1.0) o.title += printf_string("\nplayed at x%g", c.speed);
   return o;
 }
 
 sim::Overlay panel_overlay(const experiment::TrialFrame& f, const std::string& name,
-                           const std::array<std::string, 2>& link_names) {
+                           const std::vector<std::string>& link_names) {
   sim::Overlay o;
   add_arrows(f, o);
   o.labels = name;
-  o.values = printf_string("t = %.1f s   %s %.2f, %s %.2f rad", f.time, link_names[0].c_str(), f.q[0],
-                           link_names[1].c_str(), f.q[1]);
+  o.values = printf_string("t = %.1f s  ", f.time);
+  for (std::size_t k = 0; k < link_names.size() && static_cast<Eigen::Index>(k) < f.q.size(); ++k)
+    o.values += printf_string("%s %s %.2f", k ? "," : "", link_names[k].c_str(), f.q[static_cast<Eigen::Index>(k)]);
+  o.values += " rad";
   return o;
 }
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "experiment/replay.hpp"
 #include "sim/render_scene.hpp"
@@ -15,10 +16,11 @@ namespace limbmpc::cli {
 
 struct CaptionContext {
   std::string trial_id;
-  limb::Vec2 goal = limb::Vec2::Zero();
+  std::vector<double> goal = {0.0, 0.0};  // one angle per link
   double simulated_time = 0.0;
   double speed = 1.0;
   const sim::LimbDescription* limb = &sim::right_leg();  // names in the caption
+  std::vector<std::string> paddle_names = {"thigh", "shank"};  // experiment::paddle_names
 };
 
 // The full caption (top left: time, phase, angles, paddle forces; top right:
@@ -26,7 +28,7 @@ struct CaptionContext {
 sim::Overlay frame_overlay(const experiment::TrialFrame& frame, const CaptionContext& context);
 // One line for a filmstrip panel: `name`, time and angles.
 sim::Overlay panel_overlay(const experiment::TrialFrame& frame, const std::string& name,
-                           const std::array<std::string, 2>& link_names);
+                           const std::vector<std::string>& link_names);
 
 std::array<float, 3> phase_colour(experiment::Phase phase);
 

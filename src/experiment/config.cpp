@@ -21,10 +21,13 @@ namespace {
 using yaml::Range;
 using yaml::Reader;
 
-void read_leg(Reader r, LegConfig& leg, const HumanConfig& human, const std::string& limb) {
+// The controller's links and gravity, from `leg` or from the mapping form of
+// `limb` (read twice when both are there: the links are given once).
+void read_leg(Reader r, LegConfig& leg, const HumanConfig& human, const sim::LimbDescription& limb,
+              bool again = false) {
   r.read("gravity", leg.gravity, Range::non_negative());
-  if (!r.has("links")) leg.links = nominal_links(human, limb);
-  leg.links_given = r.has("links");
+  if (!r.has("links") && !again) leg.links = nominal_links(human, limb);
+  leg.links_given = leg.links_given || r.has("links");
   if (r.has("links")) {
     leg.links.clear();
     for (Reader item : r.list_of_maps("links")) {
@@ -37,14 +40,16 @@ void read_leg(Reader r, LegConfig& leg, const HumanConfig& human, const std::str
       item.read("mass", link.mass, Range::positive());
       item.read("radius", link.radius, Range::non_negative());
       item.read("com_fraction", link.com_fraction, Range::closed(0.0, 1.0));
+      item.read("reach", link.reach, Range::non_negative());
       item.done();  // a misspelt key explains a missing one, so report it first
       if (!(link.length > 0.0)) item.fail("length", "is required and must be > 0");
       if (!(link.mass > 0.0)) item.fail("mass", "is required and must be > 0");
       leg.links.push_back(link);
     }
     if (leg.links.empty()) r.fail("links", "needs at least one link");
-    if (static_cast<int>(leg.links.size()) > limb::kMaxJoints)
-      r.fail("links", "at most " + std::to_string(limb::kMaxJoints) + " links are supported");
+    if (static_cast<int>(leg.links.size()) != limb.link_count())
+      r.fail("links", "the " + limb.name + " has " + std::to_string(limb.link_count()) + " links (" +
+                          limb.link_list() + "); " + std::to_string(leg.links.size()) + " were given");
   } else {
     r.raw("links");
   }
@@ -57,7 +62,8 @@ int link_index(const std::vector<limb::LinkParams>& links, const std::string& na
   return -1;
 }
 
-void read_paddles(Reader& top, const LegConfig& leg, std::vector<PaddleConfig>& paddles) {
+void read_paddles(Reader& top, const LegConfig& leg, const sim::LimbDescription& limb,
+                  std::vector<PaddleConfig>& paddles) {
   if (!top.has("paddles")) {
     top.raw("paddles");
   } else {
@@ -68,22 +74,24 @@ void read_paddles(Reader& top, const LegConfig& leg, std::vector<PaddleConfig>& 
       item.read("distance", p.distance, Range::non_negative());
       item.read("stiffness", p.stiffness, Range::positive());
       item.read("damping", p.damping, Range::non_negative());
+      item.read("radius", p.radius, Range::non_negative());
       item.done();
       const int k = link_index(leg.links, p.link);
       if (k < 0) item.fail("link", "names no link of leg.links ('" + p.link + "')");
-      if (p.distance > leg.links[k].length)
+      if (p.distance > leg.links[k].contact_reach())
         item.fail("distance", "lies beyond the end of link '" + p.link + "' (length " +
                                   std::to_string(leg.links[k].length) + " m)");
       paddles.push_back(p);
     }
-    if (paddles.empty()) top.fail("paddles", "needs at least one paddle");
-    if (static_cast<int>(paddles.size()) > limb::kMaxContacts)
-      top.fail("paddles", "at most " + std::to_string(limb::kMaxContacts) + " are supported");
+    // The scene has one paddle body for each of the limb file's paddles.
+    if (static_cast<int>(paddles.size()) != limb.paddle_count())
+      top.fail("paddles", "the " + limb.name + "'s scene has " + std::to_string(limb.paddle_count()) +
+                              " paddles; " + std::to_string(paddles.size()) + " were given");
   }
   // The defaults name thigh and shank; a user-defined leg must keep them valid.
   for (const auto& p : paddles) {
     const int k = link_index(leg.links, p.link);
-    if (k < 0 || p.distance > leg.links[k].length)
+    if (k < 0 || p.distance > leg.links[k].contact_reach())
       top.fail("paddles", "paddle on '" + p.link + "' does not fit leg.links; set paddles too");
   }
 }
@@ -209,8 +217,7 @@ void read_controller(Reader r, ControllerConfig& c, const sim::LimbDescription& 
   w.read("gamma", c.mpc.weights.gamma, Range::non_negative());
   w.done();
   Reader l = r.map("limits");
-  read_pair(l, limb.joint_names[0], c.mpc.limits.joint[0]);
-  read_pair(l, limb.joint_names[1], c.mpc.limits.joint[1]);
+  for (int k = 0; k < limb.link_count(); ++k) read_pair(l, limb.links[k].joint_name, c.mpc.limits.joint[k]);
   l.read("step", c.mpc.limits.step, Range::positive());
   l.read("mu", c.mpc.limits.mu, Range::non_negative());
   l.read("f_break", c.mpc.limits.f_break, Range::non_negative());
@@ -227,9 +234,10 @@ void read_controller(Reader r, ControllerConfig& c, const sim::LimbDescription& 
   r.done();
 }
 
-void read_protocol(Reader r, ProtocolConfig& p, bool check_movement) {
-  r.read("start", p.start, 2, Range{-3.2, 3.2});
-  r.read("goal", p.goal, 2, Range{-3.2, 3.2});
+void read_protocol(Reader r, ProtocolConfig& p, bool check_movement, int joints) {
+  // One absolute angle per link of the limb.
+  r.read("start", p.start, joints, Range{-3.2, 3.2});
+  r.read("goal", p.goal, joints, Range{-3.2, 3.2});
   r.read("q_step", p.trajectory.q_step, Range{1e-4, 1.0});
   r.read("q_thresh", p.trajectory.q_thresh, Range::positive());
   r.read("q_thresh_goal", p.trajectory.q_thresh_goal, Range::positive());
@@ -284,8 +292,7 @@ Config read_config_node(const YAML::Node& root, const std::string& name, bool ch
 std::string movement_problem(const ProtocolConfig& p) {
   // T = max|goal - start| / speed: a goal at the start has no time allowed
   // and no movement to judge.
-  if (std::max(std::abs(p.goal[0] - p.start[0]), std::abs(p.goal[1] - p.start[1])) > p.trajectory.q_thresh_goal)
-    return "";
+  if (largest_joint_move(p) > p.trajectory.q_thresh_goal) return "";
   return "is within q_thresh_goal (" + format_number(p.trajectory.q_thresh_goal) +
          " rad) of the start pose: no movement to judge (its allowed time T would be 0)";
 }
@@ -295,9 +302,30 @@ namespace {
 Config read_config(const YAML::Node& root, const std::string& name, bool check_movement) {
   Config config;
   Reader top(root, name);
-  top.read("limb", config.limb);
+  // `limb` names a built-in limb or a limb file; as a mapping it also holds
+  // the controller's links (limb: {name: right_leg, links: [...]}).
+  const bool limb_map = root.IsMap() && root["limb"] && root["limb"].IsMap();
+  Reader limb_section = limb_map ? top.map("limb") : Reader(YAML::Node(YAML::NodeType::Map), name, "limb");
+  if (limb_map) limb_section.read("name", config.limb);
+  else top.read("limb", config.limb);
+  const YAML::Node limb_node = limb_map ? root["limb"]["name"] : root["limb"];
+  const auto fail_limb = [&](const std::string& why) {
+    if (limb_map) limb_section.fail("name", why);
+    top.fail("limb", why);
+  };
+  if (config.limb.find('\0') != std::string::npos) fail_limb("the name contains a NUL character");
+  if (is_limb_file(config.limb)) {
+    // A limb file, relative to the config file like scene.model.
+    std::error_code ec;
+    if (!std::filesystem::path(config.limb).is_absolute() && limb_node && limb_node.Mark().line >= 0)
+      config.limb = std::filesystem::absolute(std::filesystem::path(name).parent_path() / config.limb, ec)
+                        .lexically_normal()
+                        .string();
+    const auto status = std::filesystem::status(config.limb, ec);
+    if (!std::filesystem::is_regular_file(status)) fail_limb("no such limb file: " + config.limb);
+  }
   if (sim::find_limb(config.limb) == nullptr)
-    top.fail("limb", "'" + config.limb + "' is not a limb limbmpc knows (" + sim::limb_names() + ")");
+    fail_limb("'" + config.limb + "' is not a limb limbmpc knows (" + sim::limb_names() + ", or a .limb.yaml file)");
   {
     const LimbDefaults d = limb_defaults(config.limb);
     config.paddles = d.paddles;
@@ -305,22 +333,35 @@ Config read_config(const YAML::Node& root, const std::string& name, bool check_m
     config.protocol.goal = d.goal;
     config.controller.mpc.limits.joint = d.joint_limits;
   }
+  const sim::LimbDescription& described = limb_description(config);
   read_scene(top.map("scene"), config.scene, name);
-  read_controller(top.map("controller"), config.controller, limb_description(config));
-  // Bias lists have one entry per angle and per force component of the
-  // default leg (two links, two paddles): the world has no other today.
-  read_sensing(top.map("sensing"), config.sensing, 2, 4);
-  read_protocol(top.map("protocol"), config.protocol, check_movement);
+  read_controller(top.map("controller"), config.controller, described);
+  // Bias lists have one entry per angle and per force component (x, z per paddle).
+  read_sensing(top.map("sensing"), config.sensing, described.link_count(), 2 * described.paddle_count());
+  read_protocol(top.map("protocol"), config.protocol, check_movement, described.link_count());
   read_metrics(top.map("metrics"), config.metrics);
   top.raw("sweep");  // expanded by experiment/sweep, not part of one trial's config
   read_human(top.map("human"), config.human, config.scene);
-  read_leg(top.map("leg"), config.leg, config.human, config.limb);
-  read_paddles(top, config.leg, config.paddles);
+  if (!config.human.is_paper_ragdoll() && described.generated.empty())
+    Reader(root["human"], name, "human")
+        .fail(root["human"]["preset"] ? "preset" : "sex",
+              "the " + described.name + " has no generated scene: only its own body (paper_ragdoll) runs");
+  // The controller's links: limb.links, or leg.links as before.
+  if (limb_map && limb_section.has("links") && top.has("leg") && root["leg"]["links"])
+    limb_section.fail("links", "the links are given twice (leg.links too); keep one");
+  if (limb_map) {
+    read_leg(limb_section, config.leg, config.human, described);
+    top.raw("leg");
+    if (top.has("leg")) read_leg(top.map("leg"), config.leg, config.human, described, /*keep=*/true);
+  } else {
+    read_leg(top.map("leg"), config.leg, config.human, described);
+  }
+  read_paddles(top, config.leg, described, config.paddles);
   read_model(top.map("model"), config.model, config.human, config.leg);
   top.done();
-  // The passive models are of the leg's hip, knee and ankle: a limb without
-  // a distal hinge (the arm) has none.
-  if (limb_description(config).distal_joint.empty())
+  // The passive models are of the leg's hip, knee and ankle: a limb that is
+  // not that two-link leg (the arm, a three-link leg) has none.
+  if (!described.leg_passive)
     for (const auto& [section, kind] : {std::pair{"human", config.human.passive_moments},
                                         std::pair{"model", config.model.passive_moments}})
       if (kind != limb::PassiveModelKind::none)
@@ -359,8 +400,9 @@ limb::LimbParams limb_from(const Config& config, double mass_scale, double lengt
     // The controller measures contact positions, so the paddle sits at the
     // same distance along its link in the model whatever the length scale,
     // clamped to the model link's length.
-    c.distance = std::min(paddle.distance, p.links[c.link].length);
+    c.distance = std::min(paddle.distance, p.links[c.link].contact_reach());
     c.stiffness = limb::Mat2::Identity() * paddle.stiffness;
+    c.radius = paddle.radius;
     p.contacts.push_back(c);
   }
   limb::validate(p);
@@ -369,8 +411,17 @@ limb::LimbParams limb_from(const Config& config, double mass_scale, double lengt
 
 }  // namespace
 
-double allowed_time(const ProtocolConfig& p) {
-  return std::max(std::abs(p.goal[0] - p.start[0]), std::abs(p.goal[1] - p.start[1])) / p.speed;
+double largest_joint_move(const ProtocolConfig& p) {
+  double largest = 0.0;
+  for (std::size_t k = 0; k < p.goal.size() && k < p.start.size(); ++k)
+    largest = std::max(largest, std::abs(p.goal[k] - p.start[k]));
+  return largest;
+}
+
+double allowed_time(const ProtocolConfig& p) { return largest_joint_move(p) / p.speed; }
+
+bool is_limb_file(const std::string& limb) {
+  return limb.size() > 5 && limb.compare(limb.size() - 5, 5, ".yaml") == 0;
 }
 
 std::string scene_path(const Config& config) {
@@ -384,19 +435,15 @@ const sim::LimbDescription& limb_description(const Config& config) {
 }
 
 LimbDefaults limb_defaults(const std::string& limb) {
-  if (limb == sim::right_arm().name)
-    // Mid-segment paddles (the arm scene's ellipsoid centres) and an arm
-    // lifted just clear of the platform, elbow a little flexed.
-    // The MPC's joint limits: the scene's (AAOS normal ranges), the elbow
-    // kept 0.01 rad from full extension as the paper keeps the knee.
-    return {{{"upper_arm", 0.145, 1000.0, 600.0}, {"forearm", 0.13, 1000.0, 600.0}},
-            {0.15, 0.35},
-            {0.6, 1.0},
-            {{-1.047, 3.142}, {0.01, 2.618}}};
-  return {{{"thigh", 0.2, 1000.0, 600.0}, {"shank", 0.198, 1000.0, 600.0}},
-          {0.2, -0.1},
-          {0.628, 0.385},
-          {{-0.785, 2.051}, {-1.824, -0.01}}};
+  // All of them the limb file's (models/<limb>.limb.yaml).
+  const sim::LimbDescription* d = sim::find_limb(limb);
+  if (d == nullptr) throw std::invalid_argument("limb '" + limb + "' is not one of " + sim::limb_names());
+  LimbDefaults out;
+  for (const auto& p : d->paddles) out.paddles.push_back({p.link, p.distance, p.stiffness, p.damping, p.radius});
+  out.start = d->start;
+  out.goal = d->goal;
+  for (const auto& l : d->links) out.joint_limits.push_back(l.limits);
+  return out;
 }
 
 YAML::Node without_positions(const YAML::Node& n) {
@@ -471,9 +518,11 @@ void set_override(YAML::Node& root, const std::string& path, const YAML::Node& v
     for (const sim::LimbDescription* d : sim::all_limbs()) by_limb[d->name] = YAML::Load(dump_config(default_config(d->name)));
     return by_limb;
   }();
-  const YAML::Node limb = lookup(root, "limb");
-  const bool known = limb.IsDefined() && limb.IsScalar() && defaults.count(limb.Scalar()) > 0;
-  YAML::Node fallback = defaults.at(known ? limb.Scalar() : sim::right_leg().name);
+  const std::string limb = limb_name(root);
+  YAML::Node fallback;
+  if (defaults.count(limb) > 0) fallback = defaults.at(limb);
+  else if (is_limb_file(limb) && sim::find_limb(limb) != nullptr) fallback = YAML::Load(dump_config(default_config(limb)));
+  else fallback = defaults.at(sim::right_leg().name);
   YAML::Node node = root;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const bool last = i + 1 == parts.size();
@@ -539,11 +588,29 @@ void flatten(const YAML::Node& node, const std::string& prefix, const Config& re
 
 }  // namespace
 
+std::string limb_name(const YAML::Node& root) {
+  const YAML::Node limb = lookup(root, "limb");
+  if (limb.IsDefined() && limb.IsScalar()) return limb.Scalar();
+  const YAML::Node name = lookup(limb, "name");
+  return name.IsDefined() && name.IsScalar() ? name.Scalar() : "";
+}
+
+std::string limb_of_tree(const YAML::Node& root, const std::string& file) {
+  std::string limb = limb_name(root);
+  if (limb.empty()) return sim::right_leg().name;
+  if (is_limb_file(limb) && !std::filesystem::path(limb).is_absolute())
+    limb = (std::filesystem::path(file).parent_path() / limb).lexically_normal().string();
+  return limb;
+}
+
 std::string limb_of(const std::string& path, const std::vector<std::string>& overrides) {
   std::string limb;
   if (!path.empty()) {
     const YAML::Node root = yaml::load_file(path);
-    if (root.IsMap() && root["limb"] && root["limb"].IsScalar()) limb = root["limb"].Scalar();
+    limb = limb_name(root);
+    // A limb file is named relative to its config.
+    if (is_limb_file(limb) && !std::filesystem::path(limb).is_absolute())
+      limb = (std::filesystem::path(path).parent_path() / limb).lexically_normal().string();
   }
   for (const std::string& o : overrides)
     if (o.rfind("limb=", 0) == 0) limb = o.substr(5);
@@ -558,7 +625,7 @@ std::vector<std::string> overrides_from_file(const std::string& path, const std:
   // Its own errors, with its name and lines; it may set a start without a
   // goal, which the config it is laid over then gives.
   // Read as the base's limb (laid over it, the file says the same).
-  if (!base_limb.empty() && root.IsMap() && !static_cast<const YAML::Node&>(root)["limb"]) root["limb"] = base_limb;
+  if (!base_limb.empty() && root.IsMap() && limb_name(root).empty()) root["limb"] = base_limb;
   const Config resolved = read_config(root, path, /*check_movement=*/false);
   std::vector<std::string> out;
   if (root.IsMap()) flatten(root, "", resolved, out);
@@ -589,6 +656,12 @@ Config parse_config(const std::string& text, const std::string& name, const std:
   YAML::Node root = yaml::load_string(text, name);
   apply_overrides(root, overrides);
   return read_config(root, name);
+}
+
+std::vector<std::string> paddle_names(const Config& config) {
+  std::vector<std::string> links;
+  for (const auto& p : config.paddles) links.push_back(p.link);
+  return sim::paddle_labels(links);
 }
 
 limb::LimbParams world_limb(const Config& config) {

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct PaddleConfig {
   double distance = 0.0;     // m from that link's proximal joint
   double stiffness = 1000.0; // N/m, K = k I (Eq. 3, Eq. 23)
   double damping = 600.0;    // N s/m, D = d I (Eq. 23)
+  // m below the link axis in the controller's model; NaN: the link's radius.
+  double radius = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The controller's own model of the leg: the simulated leg scaled, so that
@@ -86,6 +89,10 @@ struct ProtocolConfig {
 
 // T = max|goal - start| / speed: the time a movement is allowed (Sec. IV-E).
 double allowed_time(const ProtocolConfig& protocol);
+// max over joints of |goal - start|, rad.
+double largest_joint_move(const ProtocolConfig& protocol);
+// Whether a config's `limb` names a limb file (….yaml) rather than a built-in limb.
+bool is_limb_file(const std::string& limb);
 
 // Success criteria (Sec. IV-E).
 struct MetricsConfig {
@@ -101,7 +108,7 @@ struct Config {
   // Which limb the robot moves: "right_leg" (the paper) or "right_arm"
   // (sim/limb_description.hpp). It chooses the built-in scene, the
   // controller's nominal links and the defaults of paddles and protocol.
-  std::string limb = "right_leg";
+  std::string limb = "right_leg";  // a built-in limb's name, or a limb file's path
   SceneConfig scene;
   HumanConfig human;
   ControllerConfig controller;
@@ -151,6 +158,11 @@ Config default_config(const std::string& limb);
 // (controller.limits.elbow) is accepted over an arm config.
 std::vector<std::string> overrides_from_file(const std::string& path, const std::string& base_limb = "");
 
+// The limb a YAML tree names (`limb: x` or `limb: {name: x}`), "" for none.
+std::string limb_name(const YAML::Node& root);
+// The limb a config tree read from `file` moves (a limb file made relative
+// to it; the paper's leg when it names none).
+std::string limb_of_tree(const YAML::Node& root, const std::string& file);
 // The limb a config file (or "" for none) and its --set overrides name,
 // read without validating anything else; "" when neither says.
 std::string limb_of(const std::string& path, const std::vector<std::string>& overrides);
@@ -176,6 +188,10 @@ struct LimbDefaults {
   std::vector<std::pair<double, double>> joint_limits;  // the MPC's (Eq. 10), on relative angles
 };
 LimbDefaults limb_defaults(const std::string& limb);
+
+// The paddles' labels for records and messages (sim::paddle_labels of the
+// links the config puts them on).
+std::vector<std::string> paddle_names(const Config& config);
 
 // The leg as it really is (world) and as the controller believes it is.
 limb::LimbParams world_limb(const Config& config);

@@ -1,5 +1,6 @@
 #include "experiment/config_dump.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -42,6 +43,16 @@ std::string quote(const std::string& s) {
   }
   return out + "\"";
 }
+// "[a, b, ...]", as pair() writes two.
+std::string numbers(const std::vector<double>& v) {
+  std::string out = "[";
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (k > 0) out += ", ";
+    out += n(v[k]);
+  }
+  return out + "]";
+}
+
 std::string pair(double a, double b) {
   std::string out = "[";  // appends: GCC 12 warns falsely (-Wrestrict) on "[" + std::string
   out += n(a);
@@ -70,10 +81,11 @@ std::string dump(const Config& c, bool derived) {
     << "  type: " << quote(c.controller.type) << "\n"
     << "  rate_hz: " << n(c.controller.rate_hz) << "\n"
     << "  weights: {alpha: " << n(m.weights.alpha) << ", beta: " << n(m.weights.beta) << ", gamma: " << n(m.weights.gamma) << "}\n"
-    << "  limits:\n"
-    << "    " << limb_description(c).joint_names[0] << ": " << pair(m.limits.joint[0].first, m.limits.joint[0].second) << "\n"
-    << "    " << limb_description(c).joint_names[1] << ": " << pair(m.limits.joint[1].first, m.limits.joint[1].second) << "\n"
-    << "    step: " << n(m.limits.step) << "\n"
+    << "  limits:\n";
+  const sim::LimbDescription& limb = limb_description(c);
+  for (int k = 0; k < limb.link_count(); ++k)
+    s << "    " << limb.links[k].joint_name << ": " << pair(m.limits.joint[k].first, m.limits.joint[k].second) << "\n";
+  s << "    step: " << n(m.limits.step) << "\n"
     << "    mu: " << n(m.limits.mu) << "\n"
     << "    f_break: " << n(m.limits.f_break) << "\n"
     << "    f_discomfort: " << n(m.limits.f_discomfort) << "\n"
@@ -103,8 +115,8 @@ std::string dump(const Config& c, bool derived) {
     << "  seed: " << sn.seed << "\n";
   const ProtocolConfig& p = c.protocol;
   s << "protocol:\n"
-    << "  start: " << pair(p.start[0], p.start[1]) << "\n"
-    << "  goal: " << pair(p.goal[0], p.goal[1]) << "\n"
+    << "  start: " << numbers(p.start) << "\n"
+    << "  goal: " << numbers(p.goal) << "\n"
     << "  q_step: " << n(p.trajectory.q_step) << "\n"
     << "  q_thresh: " << n(p.trajectory.q_thresh) << "\n"
     << "  q_thresh_goal: " << n(p.trajectory.q_thresh_goal) << "\n"
@@ -135,11 +147,13 @@ std::string dump(const Config& c, bool derived) {
                 : "  # links: the person's nominal " + limb_description(c).noun + " (human)\n");
   for (const auto& l : links ? c.leg.links : std::vector<limb::LinkParams>{})
     s << "    - {name: " << quote(l.name) << ", length: " << n(l.length) << ", mass: " << n(l.mass)
-      << ", radius: " << n(l.radius) << ", com_fraction: " << n(l.com_fraction) << "}\n";
+      << ", radius: " << n(l.radius) << ", com_fraction: " << n(l.com_fraction)
+      << (l.reach > 0.0 ? ", reach: " + n(l.reach) : std::string()) << "}\n";
   s << "paddles:\n";
   for (const auto& pd : c.paddles)
     s << "  - {link: " << quote(pd.link) << ", distance: " << n(pd.distance) << ", stiffness: " << n(pd.stiffness)
-      << ", damping: " << n(pd.damping) << "}\n";
+      << ", damping: " << n(pd.damping) << (std::isnan(pd.radius) ? std::string() : ", radius: " + n(pd.radius))
+      << "}\n";
   s << "model:\n"
     << "  gravity_form: " << limb::to_string(c.model.gravity_form) << "\n"
     << "  mass_scale: " << n(c.model.mass_scale) << "\n"

@@ -9,10 +9,9 @@ namespace limbmpc::experiment {
 
 HoldResult hold_pose(const sim::Scene& scene, const Config& config, const HoldOptions& o) {
   sim::World world(scene, world_config(config));
-  world.set_limb_pose(o.thigh, o.shank);
+  const limb::JointVector pose = limb::joint_vector(o.q);
+  world.set_limb_pose(pose);
   const Placement placed = place_paddles(world);
-  limb::JointVector pose(2);
-  pose << o.thigh, o.shank;
   const double dt = world.model()->opt.timestep;
   const long settle_steps = std::lround(o.settle / dt), steps = std::lround(o.seconds / dt);
   for (long k = 0; k < settle_steps; ++k) world.step();
@@ -29,10 +28,10 @@ HoldResult hold_pose(const sim::Scene& scene, const Config& config, const HoldOp
   r.fault = world.fault();
   r.final_angle_error = (m.q - pose).lpNorm<Eigen::Infinity>();
   r.final_trunk_displacement = m.trunk_displacement;
-  for (int i = 0; i < 2; ++i) {
-    r.measured_force[i] = m.paddles[i].force;
-    r.predicted_force[i] = placed.predicted_force.segment<2>(2 * i);
-    r.leg_contacts[i] = m.paddles[i].contacts;
+  for (std::size_t i = 0; i < m.paddles.size(); ++i) {
+    r.measured_force.push_back(m.paddles[i].force);
+    r.predicted_force.push_back(placed.predicted_force.segment<2>(2 * static_cast<Eigen::Index>(i)));
+    r.leg_contacts.push_back(m.paddles[i].contacts);
   }
   r.contacts = world.data()->ncon;
   r.noslip_iterations = world.model()->opt.noslip_iterations;

@@ -13,7 +13,7 @@
 namespace limbmpc::experiment {
 
 struct HoldOptions {
-  double thigh = 0.2, shank = -0.1;  // rad from horizontal
+  std::vector<double> q = {0.2, -0.1};  // rad from horizontal, one per link
   double settle = 1.0;               // s before measuring starts (not counted)
   double seconds = 60.0;             // s measured
 };
@@ -23,10 +23,11 @@ struct HoldResult {
   double final_angle_error = 0.0;     // rad, at the end
   double max_trunk_displacement = 0.0;  // m, pelvis from where it was when measuring began
   double final_trunk_displacement = 0.0;
-  std::array<limb::Vec2, 2> measured_force{};   // N on the leg at the end, world x-z
-  std::array<limb::Vec2, 2> predicted_force{};  // N, the placement's quasistatic prediction
+  // Per paddle:
+  std::vector<limb::Vec2> measured_force;   // N on the limb at the end, world x-z
+  std::vector<limb::Vec2> predicted_force;  // N, the placement's quasistatic prediction
+  std::vector<int> leg_contacts;            // paddle-limb contacts at the end
   int contacts = 0;                   // MuJoCo contacts at the end
-  int leg_contacts[2] = {0, 0};       // of them, paddle-leg contacts per paddle
   long steps = 0;
   double physics_us_per_step = 0.0;   // wall time inside MuJoCo's step
   std::string fault;                  // a MuJoCo warning, if one was raised

@@ -39,8 +39,15 @@ std::vector<limb::LinkParams> nominal_arm(const HumanConfig& human) {
   };
 }
 
-std::vector<limb::LinkParams> nominal_links(const HumanConfig& human, const std::string& limb) {
-  return limb == sim::right_arm().name ? nominal_arm(human) : nominal_leg(human);
+std::vector<limb::LinkParams> nominal_links(const HumanConfig& human, const sim::LimbDescription& limb) {
+  if (human.is_paper_ragdoll()) {
+    std::vector<limb::LinkParams> links;
+    for (const auto& l : limb.links) links.push_back(l.nominal);
+    return links;
+  }
+  if (limb.generated == "leg") return nominal_leg(human);
+  if (limb.generated == "arm") return nominal_arm(human);
+  throw std::invalid_argument("the " + limb.name + " has no generated scene: only its own body runs");
 }
 
 std::shared_ptr<const limb::LegPassiveModel> world_passive(const HumanConfig& human) {

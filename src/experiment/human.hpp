@@ -12,6 +12,7 @@
 #include "limb/body_presets.hpp"
 #include "limb/leg_passive.hpp"
 #include "limb/limb_params.hpp"
+#include "sim/limb_description.hpp"
 
 namespace limbmpc::experiment {
 
@@ -50,8 +51,11 @@ std::vector<limb::LinkParams> nominal_leg(const HumanConfig& human);
 // Contact radii: the arm scene's ellipsoids at mid-segment.
 std::vector<limb::LinkParams> nominal_arm(const HumanConfig& human);
 
-// nominal_leg or nominal_arm, by the config's limb name.
-std::vector<limb::LinkParams> nominal_links(const HumanConfig& human, const std::string& limb);
+// The controller's nominal links of `limb` for this person: the limb file's
+// for the paper ragdoll (its own scene's body); nominal_leg or nominal_arm
+// for a generated body, by the limb's generator. Throws
+// std::invalid_argument for a generated body and a limb without a generator.
+std::vector<limb::LinkParams> nominal_links(const HumanConfig& human, const sim::LimbDescription& limb);
 
 // The passive joint moments the world applies; null for none.
 std::shared_ptr<const limb::LegPassiveModel> world_passive(const HumanConfig& human);

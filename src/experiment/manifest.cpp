@@ -13,8 +13,7 @@ TrialIdentity identity_of(const TrialSpec& t, const Sweep& sweep) {
   m.index = t.index;
   m.id = t.id;
   m.group = t.group;
-  m.goal[0] = t.goal_thigh;
-  m.goal[1] = t.goal_shank;
+  m.goal = t.goal;
   for (std::size_t k = 0; k < sweep.set_names.size(); ++k) m.variations.push_back({sweep.set_names[k], t.labels[k]});
   m.config_hash = t.hash;
   return m;
@@ -42,7 +41,9 @@ void write_manifest(const std::filesystem::path& run_dir, const Manifest& manife
     e["index"] = t.index;
     e["id"] = t.id;
     e["group"] = t.group;
-    e["goal"] = {json_number(t.goal[0]), json_number(t.goal[1])};
+    Json goal = Json::array();
+    for (const double g : t.goal) goal.push_back(json_number(g));
+    e["goal"] = goal;
     Json v = Json::object();
     for (const auto& [set, option] : t.variations) v[set] = option;
     e["variations"] = v;
@@ -66,16 +67,17 @@ Manifest read_manifest(const std::filesystem::path& run_dir) {
     m.set_names = j.at("variation_sets").get<std::vector<std::string>>();
     if (j.contains("link_names")) {
       const auto names = j.at("link_names").get<std::vector<std::string>>();
-      if (names.size() != 2) throw std::runtime_error("link_names needs two names");
-      m.link_names = {names[0], names[1]};
+      if (names.empty()) throw std::runtime_error("link_names is empty");
+      m.link_names = names;
     }
     for (const Json& e : j.at("trials")) {
       TrialIdentity t;
       t.index = e.at("index").get<int>();
       t.id = e.at("id").get<std::string>();
       t.group = e.at("group").get<std::string>();
-      t.goal[0] = json_to_double(e.at("goal").at(0), "goal");
-      t.goal[1] = json_to_double(e.at("goal").at(1), "goal");
+      t.goal.clear();
+      for (const Json& g : e.at("goal")) t.goal.push_back(json_to_double(g, "goal"));
+      if (t.goal.size() != m.link_names.size()) throw std::runtime_error("a goal has not one angle per link");
       for (const auto& [set, option] : e.at("variations").items()) t.variations.push_back({set, option.get<std::string>()});
       t.config_hash = e.at("config_hash").get<std::string>();
       if (t.index != static_cast<int>(m.trials.size())) throw std::runtime_error("trial indices out of order");

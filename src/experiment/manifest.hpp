@@ -19,7 +19,7 @@ struct Manifest {
   std::vector<std::string> set_names;
   // The limb's link names (goal and R^2 columns); written only when they
   // are not the leg's, so a leg run's manifest is what it always was.
-  std::array<std::string, 2> link_names = {"thigh", "shank"};
+  std::vector<std::string> link_names = {"thigh", "shank"};
   std::vector<TrialIdentity> trials;  // in index order
 };
 

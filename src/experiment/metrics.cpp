@@ -46,8 +46,15 @@ void compute_metrics(const Config& config, TrialResult& trial) {
       if (d < s.diagnostics.size())
         if (const auto* n = std::get_if<long long>(&s.diagnostics[d])) m.qp_iterations += *n;
   }
-  double slip_max[2] = {0, 0};
-  std::vector<double> t[2], y[2][2];
+  // Sized from the records: one slip per paddle, one angle per link.
+  const int n_paddles = trial.steps.empty() ? static_cast<int>(trial.paddle_names.size())
+                                            : static_cast<int>(trial.steps.front().slip.size());
+  const int n_links = trial.steps.empty() ? static_cast<int>(trial.link_names.size())
+                                          : static_cast<int>(trial.steps.front().q.size());
+  std::vector<double> slip_max(n_paddles, 0.0);
+  std::vector<double> t[2];
+  std::vector<std::vector<double>> y[2] = {std::vector<std::vector<double>>(n_links),
+                                           std::vector<std::vector<double>>(n_links)};
   double sq_q = 0, sq_dq = 0, sq_f = 0, sq_df = 0;
   int pairs = 0;
   // Filled from the steps alone, so a second call gives the same figures.
@@ -67,14 +74,14 @@ void compute_metrics(const Config& config, TrialResult& trial) {
   };
   for (std::size_t k = 0; k < trial.steps.size(); ++k) {
     const StepRecord& s = trial.steps[k];
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < n_paddles; ++i) {
       slip_max[i] = max_or_nan(slip_max[i], s.slip[i]);
       m.max_contact_shift_cm = max_or_nan(m.max_contact_shift_cm, 100.0 * s.contact_shift[i]);
     }
     const int movement = s.phase == Phase::lift ? 0 : s.phase == Phase::lower ? 1 : -1;
     if (movement >= 0) {
       t[movement].push_back(s.time);
-      for (int j = 0; j < 2; ++j) y[movement][j].push_back(s.q[j]);
+      for (int j = 0; j < n_links; ++j) y[movement][j].push_back(s.q[j]);
     }
     // A failed step predicts nothing (its prediction is "no change"), nor
     // does a controller without a model (NaN predictions).
@@ -90,12 +97,19 @@ void compute_metrics(const Config& config, TrialResult& trial) {
       ++pairs;
     }
   }
-  m.mean_slip_cm = 100.0 * 0.5 * (slip_max[0] + slip_max[1]);
-  m.max_slip_cm = 100.0 * max_or_nan(slip_max[0], slip_max[1]);
+  // Mean over paddles of each one's largest slip (for two, 50 (a + b) as before).
+  double slip_sum = 0.0, slip_largest = n_paddles > 0 ? slip_max[0] : 0.0;
+  for (int i = 0; i < n_paddles; ++i) {
+    slip_sum += slip_max[i];
+    if (i > 0) slip_largest = max_or_nan(slip_largest, slip_max[i]);
+  }
+  m.mean_slip_cm = n_paddles > 0 ? 100.0 / n_paddles * slip_sum : 0.0;
+  m.max_slip_cm = 100.0 * slip_largest;
   double r2_sum = 0;
   int r2_count = 0;
+  for (int a = 0; a < 2; ++a) m.r2[a].resize(n_links);
   for (int a = 0; a < 2; ++a)
-    for (int j = 0; j < 2; ++j) {
+    for (int j = 0; j < n_links; ++j) {
       m.r2[a][j] = linear_fit_r2(t[a], y[a][j]);
       if (std::isfinite(m.r2[a][j])) {
         r2_sum += m.r2[a][j];
@@ -104,16 +118,21 @@ void compute_metrics(const Config& config, TrialResult& trial) {
     }
   m.mean_r2 = r2_count > 0 ? r2_sum / r2_count : std::numeric_limits<double>::quiet_NaN();
   if (pairs > 0) {
-    // Per joint (2) and per force component (4).
-    m.prediction_rms_q = std::sqrt(sq_q / (2.0 * pairs));
-    m.change_rms_q = std::sqrt(sq_dq / (2.0 * pairs));
-    m.prediction_rms_f = std::sqrt(sq_f / (4.0 * pairs));
-    m.change_rms_f = std::sqrt(sq_df / (4.0 * pairs));
+    // Per joint and per force component.
+    const double joints = n_links, components = 2.0 * n_paddles;
+    m.prediction_rms_q = std::sqrt(sq_q / (joints * pairs));
+    m.change_rms_q = std::sqrt(sq_dq / (joints * pairs));
+    m.prediction_rms_f = std::sqrt(sq_f / (components * pairs));
+    m.change_rms_f = std::sqrt(sq_df / (components * pairs));
   }
   // In metres: 100 s and 100 limit can round to one double when s > limit.
   // A NaN slip is never within the limit.
-  const bool slip_measured = !std::isnan(slip_max[0]) && !std::isnan(slip_max[1]);
-  const bool slip_ok = slip_measured && slip_max[0] <= config.metrics.max_slip && slip_max[1] <= config.metrics.max_slip;
+  bool slip_measured = true, slip_ok = true;
+  for (const double v : slip_max) {
+    slip_measured = slip_measured && !std::isnan(v);
+    slip_ok = slip_ok && v <= config.metrics.max_slip;
+  }
+  slip_ok = slip_ok && slip_measured;
   const bool fast_enough = m.reached_goal && m.time_to_goal < m.allowed_time && m.returned &&
                            m.time_to_start < m.allowed_time;
   m.success = m.failure.empty() && fast_enough && slip_ok;

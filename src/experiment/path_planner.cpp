@@ -4,27 +4,28 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <vector>
+
+#include "common/number_format.hpp"
 
 namespace limbmpc::experiment {
 namespace {
 
-limb::JointVector pose(double thigh, double shank) {
-  limb::JointVector q(2);
-  q << thigh, shank;
-  return q;
-}
-
-bool within_limits(const PathRequest& r, double thigh, double shank) {
-  const double knee = shank - thigh;
-  return thigh >= r.joint_limits[0].first && thigh <= r.joint_limits[0].second && knee >= r.joint_limits[1].first &&
-         knee <= r.joint_limits[1].second;
+// Joint 0 is absolute (the hip's angle is the thigh's); each later joint's
+// angle is relative to the link before.
+bool within_limits(const PathRequest& r, const limb::JointVector& q) {
+  for (Eigen::Index k = 0; k < q.size(); ++k) {
+    const double joint = k == 0 ? q[0] : q[k] - q[k - 1];
+    if (joint < r.joint_limits[k].first || joint > r.joint_limits[k].second) return false;
+  }
+  return true;
 }
 
 }  // namespace
 
 ClearanceFunction clearance_of(sim::ClearanceProbe& probe) {
-  return [&probe](double thigh, double shank) {
-    const sim::Clearance c = probe.at(thigh, shank);
+  return [&probe](const limb::JointVector& q) {
+    const sim::Clearance c = probe.at(q);
     return ClearanceAt{c.distance, probe.geom_name(c.leg_geom)};
   };
 }
@@ -35,19 +36,19 @@ double segment_clearance(const ClearanceFunction& clearance, const limb::JointVe
   double least = std::numeric_limits<double>::infinity();
   for (int k = 0; k <= n; ++k) {
     const limb::JointVector q = a + (b - a) * (static_cast<double>(k) / n);
-    least = std::min(least, clearance(q[0], q[1]).distance);
+    least = std::min(least, clearance(q).distance);
   }
   return least;
 }
 
 PathPlan plan_path(const ClearanceFunction& clearance, const PathRequest& r) {
   PathPlan plan;
-  const ClearanceAt at_goal = clearance(r.goal[0], r.goal[1]);
+  const ClearanceAt at_goal = clearance(r.goal);
   plan.goal_clearance = at_goal.distance;
   plan.goal_geom = at_goal.part;
   // The straight line is good enough when it keeps the margin, or when only
   // its own ends come closer (no path can do better than its ends).
-  const double ends = std::min(clearance(r.start[0], r.start[1]).distance, plan.goal_clearance);
+  const double ends = std::min(clearance(r.start).distance, plan.goal_clearance);
   plan.straight_clearance = segment_clearance(clearance, r.start, r.goal, 0.25 * r.resolution);
   plan.straight_clear = plan.straight_clearance >= std::min(r.margin, ends) - 1e-4;
   if (plan.goal_clearance < 0.0) {
@@ -62,65 +63,126 @@ PathPlan plan_path(const ClearanceFunction& clearance, const PathRequest& r) {
     plan.planned_clearance = plan.straight_clearance;
     return plan;
   }
-  // The grid: the start-goal box grown by `reach`, clipped to the hip's
-  // limits; the knee's limits and the platform margin make cells free.
+  // The grid: the start-goal box grown by `reach` in every joint, the
+  // first (absolute) one clipped to its limits; the other joints' limits and
+  // the platform margin make cells free. Cells are numbered with the last
+  // joint fastest.
+  const int m = static_cast<int>(r.start.size());
   const double h = r.resolution;
-  const double t0 = std::max(r.joint_limits[0].first, std::min(r.start[0], r.goal[0]) - r.reach);
-  const double t1 = std::min(r.joint_limits[0].second, std::max(r.start[0], r.goal[0]) + r.reach);
-  const double s0 = std::min(r.start[1], r.goal[1]) - r.reach, s1 = std::max(r.start[1], r.goal[1]) + r.reach;
-  const int nt = static_cast<int>(std::ceil((t1 - t0) / h)) + 1, ns = static_cast<int>(std::ceil((s1 - s0) / h)) + 1;
-  auto index = [ns](int i, int j) { return i * ns + j; };
-  auto cell = [&](const limb::JointVector& q) {
-    return std::pair<int, int>{static_cast<int>(std::lround((q[0] - t0) / h)),
-                               static_cast<int>(std::lround((q[1] - s0) / h))};
+  std::vector<double> lo(m);
+  std::vector<int> count(m);
+  long cells_total = 1;
+  for (int k = 0; k < m; ++k) {
+    double a = std::min(r.start[k], r.goal[k]) - r.reach, b = std::max(r.start[k], r.goal[k]) + r.reach;
+    if (k == 0) {
+      a = std::max(r.joint_limits[0].first, a);
+      b = std::min(r.joint_limits[0].second, b);
+    }
+    lo[k] = a;
+    count[k] = static_cast<int>(std::ceil((b - a) / h)) + 1;
+    cells_total *= count[k];
+  }
+  // A grid too large to search (many joints at a fine resolution) is a
+  // clear answer, not an hour of search.
+  constexpr long kMaxCells = 4000000;
+  if (cells_total > kMaxCells) {
+    plan.reason = "the straight path comes within " + std::to_string(static_cast<int>(std::lround(1000.0 * r.margin))) +
+                  " mm of the platform and a " + std::to_string(m) + "-joint grid at " + format_number(h) +
+                  " rad is too large to search (" + std::to_string(cells_total) + " cells)";
+    return plan;
+  }
+  const auto cell_of = [&](const limb::JointVector& q) {
+    long k = 0;
+    for (int j = 0; j < m; ++j) k = k * count[j] + std::lround((q[j] - lo[j]) / h);
+    return k;
   };
-  std::vector<signed char> free(nt * ns, -1);  // -1 unknown, 0 blocked, 1 free
-  auto is_free = [&](int i, int j) {
-    signed char& f = free[index(i, j)];
+  std::vector<int> coord(m);
+  const auto decode = [&](long k) {
+    for (int j = m - 1; j >= 0; --j) {
+      coord[j] = static_cast<int>(k % count[j]);
+      k /= count[j];
+    }
+  };
+  const auto pose_of = [&](long k) {
+    decode(k);
+    limb::JointVector q(m);
+    for (int j = 0; j < m; ++j) q[j] = lo[j] + coord[j] * h;
+    return q;
+  };
+  std::vector<signed char> free(static_cast<std::size_t>(cells_total), -1);  // -1 unknown, 0 blocked, 1 free
+  const auto is_free = [&](long k) {
+    signed char& f = free[k];
     if (f < 0) {
-      const double thigh = t0 + i * h, shank = s0 + j * h;
-      f = within_limits(r, thigh, shank) && clearance(thigh, shank).distance >= r.margin ? 1 : 0;
+      const limb::JointVector q = pose_of(k);
+      f = within_limits(r, q) && clearance(q).distance >= r.margin ? 1 : 0;
     }
     return f == 1;
   };
-  const auto [si, sj] = cell(r.start);
-  const auto [gi, gj] = cell(r.goal);
+  const long start = cell_of(r.start), goal = cell_of(r.goal);
   // The start and the goal themselves may sit closer than the margin (the
   // leg rests near the platform at the start): they are allowed endpoints.
-  free[index(si, sj)] = 1;
-  free[index(gi, gj)] = 1;
-  std::vector<double> cost(nt * ns, std::numeric_limits<double>::infinity());
-  std::vector<int> from(nt * ns, -1);
-  using Item = std::pair<double, int>;
+  free[start] = 1;
+  free[goal] = 1;
+  // Neighbours: every offset in {-1, 0, 1}^m but zero, the first joint's
+  // slowest; a step costs its length (std::hypot for two joints, as ever).
+  std::vector<std::vector<int>> offsets;
+  std::vector<double> lengths;
+  {
+    std::vector<int> d(m, -1);
+    for (;;) {
+      bool zero = true;
+      double sq = 0.0;
+      for (int j = 0; j < m; ++j) {
+        zero = zero && d[j] == 0;
+        sq += d[j] * d[j];
+      }
+      if (!zero) {
+        offsets.push_back(d);
+        lengths.push_back(h * (m == 2 ? std::hypot(d[0], d[1]) : std::sqrt(sq)));
+      }
+      int j = m - 1;
+      while (j >= 0 && ++d[j] > 1) d[j--] = -1;
+      if (j < 0) break;
+    }
+  }
+  std::vector<double> cost(free.size(), std::numeric_limits<double>::infinity());
+  std::vector<long> from(free.size(), -1);
+  using Item = std::pair<double, long>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  cost[index(si, sj)] = 0.0;
-  open.push({0.0, index(si, sj)});
+  cost[start] = 0.0;
+  open.push({0.0, start});
+  std::vector<int> here(m);
   while (!open.empty()) {
     const auto [c, k] = open.top();
     open.pop();
     if (c > cost[k]) continue;
-    if (k == index(gi, gj)) break;
-    const int i = k / ns, j = k % ns;
-    for (int di = -1; di <= 1; ++di)
-      for (int dj = -1; dj <= 1; ++dj) {
-        if (di == 0 && dj == 0) continue;
-        const int a = i + di, b = j + dj;
-        if (a < 0 || b < 0 || a >= nt || b >= ns || !is_free(a, b)) continue;
-        const double next = c + h * std::hypot(di, dj);
-        if (next < cost[index(a, b)]) {
-          cost[index(a, b)] = next;
-          from[index(a, b)] = k;
-          open.push({next, index(a, b)});
-        }
+    if (k == goal) break;
+    decode(k);
+    here = coord;
+    for (std::size_t o = 0; o < offsets.size(); ++o) {
+      long next_cell = 0;
+      bool inside = true;
+      for (int j = 0; j < m && inside; ++j) {
+        const int a = here[j] + offsets[o][j];
+        inside = a >= 0 && a < count[j];
+        next_cell = next_cell * count[j] + a;
       }
+      if (!inside || !is_free(next_cell)) continue;
+      const double next = c + lengths[o];
+      if (next < cost[next_cell]) {
+        cost[next_cell] = next;
+        from[next_cell] = k;
+        open.push({next, next_cell});
+      }
+    }
   }
-  if (from[index(gi, gj)] < 0) {
+  if (from[goal] < 0) {
     plan.reason = "no path keeps " + std::to_string(static_cast<int>(std::lround(1000.0 * r.margin))) +
                   " mm from the platform within the joint limits";
     return plan;
   }
   std::vector<limb::JointVector> cells;
-  for (int k = index(gi, gj); k >= 0; k = from[k]) cells.push_back(pose(t0 + (k / ns) * h, s0 + (k % ns) * h));
+  for (long k = goal; k >= 0; k = from[k]) cells.push_back(pose_of(k));
   std::reverse(cells.begin(), cells.end());
   cells.front() = r.start;
   cells.back() = r.goal;

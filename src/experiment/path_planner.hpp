@@ -25,7 +25,7 @@ namespace limbmpc::experiment {
 
 struct PathRequest {
   limb::JointVector start, goal;
-  std::vector<std::pair<double, double>> joint_limits;  // hip (thigh), knee (shank - thigh), rad
+  std::vector<std::pair<double, double>> joint_limits;  // per joint: the first absolute, the others relative, rad
   double margin = 0.01;       // m the leg must keep from the platform along a planned path
   double resolution = 0.02;   // rad, grid spacing
   double reach = 0.4;         // rad the search may stray beyond the start-goal box
@@ -42,13 +42,13 @@ struct PathPlan {
   double planned_clearance = 0.0;      // m, smallest along the planned path
 };
 
-// The leg's clearance from the platform (m) at (thigh, shank), and the name
-// of the leg part nearest it; sim::ClearanceProbe is the world's.
+// The limb's clearance from the platform (m) at the absolute angles q, and
+// the name of the limb part nearest it; sim::ClearanceProbe is the world's.
 struct ClearanceAt {
   double distance;
   std::string part;
 };
-using ClearanceFunction = std::function<ClearanceAt(double thigh, double shank)>;
+using ClearanceFunction = std::function<ClearanceAt(const limb::JointVector& q)>;
 ClearanceFunction clearance_of(sim::ClearanceProbe& probe);
 
 // Smallest clearance along the straight segment a-b, sampled every `step` rad.

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "limb/equilibrium.hpp"
@@ -21,31 +22,36 @@ limb::LimbParams simulated_leg(sim::World& world) {
   limb::LimbParams p;
   p.gravity = config.gravity;
   p.gravity_form = limb::GravityForm::energy_gradient;
-  const int bodies[2] = {ids.links[0], ids.links[1]};
-  const int next[2] = {ids.links[1], ids.distal};
-  const std::array<std::string, 2>& names = ids.limb->link_names;
-  for (int k = 0; k < 2; ++k) {
+  const int n_links = ids.link_count();
+  const std::vector<std::string> names = ids.limb->link_names();
+  for (int k = 0; k < n_links; ++k) {
+    const int body = ids.links[k];
+    const bool last = k + 1 == n_links;
+    const int next = last ? ids.distal : ids.links[k + 1];
     limb::LinkParams link;
     link.name = names[k];
-    link.length = m->body_pos[3 * next[k]];  // child joint along the link's x axis
-    link.mass = k == 0 ? m->body_mass[bodies[k]] : m->body_subtreemass[bodies[k]];
-    const double angle = sim::link_angle(d, bodies[k]);
+    // The child joint along the link's x axis; a last link without a
+    // distal body ends where its limb file says.
+    link.length = next >= 0 ? m->body_pos[3 * next] : config.last_link_length;
+    // The last link carries the distal body (the foot into the shank).
+    link.mass = last ? m->body_subtreemass[body] : m->body_mass[body];
+    const double angle = sim::link_angle(d, body);
     const limb::Vec2 axis(std::cos(angle), std::sin(angle));
-    // Thigh: its own centre of mass; shank: shin and foot together.
-    const limb::Vec2 com = k == 0 ? xz(d->xipos + 3 * bodies[k]) : xz(d->subtree_com + 3 * bodies[k]);
-    link.com_fraction = (com - xz(d->xpos + 3 * bodies[k])).dot(axis) / link.length;
+    const limb::Vec2 com = last ? xz(d->subtree_com + 3 * body) : xz(d->xipos + 3 * body);
+    link.com_fraction = (com - xz(d->xpos + 3 * body)).dot(axis) / link.length;
     p.links.push_back(link);
   }
   // Radius at each paddle: cast a ray up along the inward normal from below the link.
-  for (int i = 0; i < 2; ++i) {
-    const int body = bodies[i];
+  for (int i = 0; i < ids.paddle_count(); ++i) {
+    const int link = config.paddle_link[i];
+    const int body = ids.links[link];
     const double angle = sim::link_angle(d, body);
     const limb::Vec2 axis(std::cos(angle), std::sin(angle)), normal(std::sin(angle), -std::cos(angle));
     const limb::Vec2 on_axis = xz(d->xpos + 3 * body) + config.paddle_distance[i] * axis;
     const limb::Vec2 start = on_axis + 0.5 * normal;
     const mjtNum pnt[3] = {start.x(), d->xpos[3 * body + 1], start.y()};
     const mjtNum vec[3] = {-normal.x(), 0.0, -normal.y()};
-    // Against the leg's collision shapes only: the visual ones are not what
+    // Against the limb's collision shapes only: the visual ones are not what
     // the paddle will touch.
     double distance = -1.0;
     for (const int g : ids.limb_geoms) {
@@ -54,14 +60,25 @@ limb::LimbParams simulated_leg(sim::World& world) {
       if (hit >= 0.0 && (distance < 0.0 || hit < distance)) distance = hit;
     }
     if (distance < 0.0)
-      throw std::runtime_error("paddle placement: no leg surface below link " + p.links[i].name);
-    p.links[i].radius = 0.5 - distance;
+      throw std::runtime_error("paddle placement: no " + ids.limb->noun + " surface below link " +
+                               p.links[link].name + " at " + std::to_string(config.paddle_distance[i]) + " m");
     limb::ContactParams c;
-    c.link = i;
+    c.link = link;
     c.distance = config.paddle_distance[i];
     c.stiffness = config.gains[i].stiffness;
+    c.radius = 0.5 - distance;
     p.contacts.push_back(c);
   }
+  // The link's radius: that of its first paddle (a link without one keeps 0,
+  // which nothing reads).
+  for (int i = ids.paddle_count() - 1; i >= 0; --i) p.links[p.contacts[i].link].radius = p.contacts[i].radius;
+  // A paddle beyond the last link's joint-to-joint length presses on the
+  // distal body the link carries rigidly (a welded foot's heel).
+  for (const auto& c : p.contacts)
+    if (c.link + 1 == n_links) p.links[c.link].reach = std::max(p.links[c.link].reach, c.distance);
+  // A contact whose radius is its link's says so (NaN), as the config's do.
+  for (auto& c : p.contacts)
+    if (c.radius == p.links[c.link].radius) c.radius = std::numeric_limits<double>::quiet_NaN();
   // The human's passive moments at the foot's present angle.
   if (config.passive)
     p.passive = std::make_shared<limb::PlanarLegPassive>(config.passive, world.passive().joints(d)[2],
@@ -77,18 +94,18 @@ Placement place_paddles(sim::World& world) {
   out.true_leg = simulated_leg(world);
   out.hip = world.hip_position();
   const limb::LimbModel leg(out.true_leg);
-  limb::JointVector q(2);
-  q << sim::link_angle(d, ids.links[0]), sim::link_angle(d, ids.links[1]);
+  limb::JointVector q(ids.link_count());
+  for (int k = 0; k < ids.link_count(); ++k) q[k] = sim::link_angle(d, ids.links[k]);
   out.predicted_force = limb::normal_holding_force(leg, q);
   const limb::ContactVector points = leg.contact_points(q);
   const limb::ContactVector normals = leg.contact_normals(q);
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < ids.paddle_count(); ++i) {
     const sim::PaddleIds& p = ids.paddles[i];
-    out.contact_point[i] = out.hip + points.segment<2>(2 * i);
+    out.contact_point.push_back(out.hip + points.segment<2>(2 * i));
     const limb::Vec2 centre = out.contact_point[i] + p.half_thickness * normals.segment<2>(2 * i);
     d->qpos[p.qpos_x] = centre.x() - p.origin[0];
     d->qpos[p.qpos_z] = centre.y() - p.origin[2];
-    d->qpos[p.qpos_pitch] = q[i];
+    d->qpos[p.qpos_pitch] = q[out.true_leg.contacts[i].link];
     const limb::Vec2 f = out.predicted_force.segment<2>(2 * i);
     world.controller().set_equilibrium(i, centre + world.config().gains[i].stiffness.partialPivLu().solve(f));
   }

@@ -3,7 +3,7 @@
 // under it so that their impedance forces hold it at its pose.
 #pragma once
 
-#include <array>
+#include <vector>
 
 #include "limb/limb_params.hpp"
 #include "sim/world.hpp"
@@ -21,7 +21,7 @@ limb::LimbParams simulated_leg(sim::World& world);
 struct Placement {
   limb::LimbParams true_leg;              // simulated_leg() at the pose
   limb::ContactVector predicted_force;    // holding force on the leg at the pose, world x-z
-  std::array<limb::Vec2, 2> contact_point;
+  std::vector<limb::Vec2> contact_point;   // per paddle
   limb::Vec2 hip;                         // hip joint, world x-z
 };
 

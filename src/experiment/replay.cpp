@@ -44,8 +44,9 @@ void FrameRecorder::on_step(const sim::World& world, Phase phase, double trial_s
     TrialFrame f;
     f.time = t;
     f.phase = phase;
-    f.q = reading_.q.head<2>();
-    for (int i = 0; i < 2; ++i) {
+    f.q = reading_.q;
+    f.paddles.resize(reading_.paddles.size());
+    for (std::size_t i = 0; i < reading_.paddles.size(); ++i) {
       const sim::PaddleReading& p = reading_.paddles[i];
       const double y = d->xpos[3 * scene_.ids().paddles[i].body + 1];
       f.paddles[i].point = {p.contact_point[0], y, p.contact_point[1]};
@@ -174,7 +175,7 @@ Replay replay_trial(const sim::Scene& scene, const TrialFolder& folder, double i
 
 std::vector<double> goal_qpos(const sim::Scene& scene, const Config& config) {
   sim::World world(scene, world_config(config));
-  world.set_limb_pose(config.protocol.goal[0], config.protocol.goal[1]);
+  world.set_limb_pose(limb::joint_vector(config.protocol.goal));
   const mjModel* m = world.model();
   return {world.data()->qpos, world.data()->qpos + m->nq};
 }

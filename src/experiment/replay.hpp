@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "common/static_vector.hpp"
+
 #include "common/json.hpp"
 #include "experiment/config.hpp"
 #include "experiment/trial.hpp"
@@ -38,8 +40,8 @@ struct PaddleView {
 struct TrialFrame {
   double time = 0.0;  // s since the trial began, of the state shown
   Phase phase = Phase::lift;
-  limb::Vec2 q = limb::Vec2::Zero();  // thigh and shank from horizontal, rad
-  std::array<PaddleView, 2> paddles;
+  limb::JointVector q;  // each link's angle from horizontal, rad
+  StaticVector<PaddleView, limb::kMaxContacts> paddles;
 };
 
 // A trial's states at times k * interval of trial time, k = 0 .. size-1.

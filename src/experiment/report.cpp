@@ -190,7 +190,7 @@ void write_table(const Manifest& manifest, const std::map<int, Found>& found, co
 
 }  // namespace
 
-std::vector<std::string> metric_columns(const std::array<std::string, 2>& link_names) {
+std::vector<std::string> metric_columns(const std::vector<std::string>& link_names) {
   // Every key summary.json has from "success" on, in its order.
   std::vector<std::string> keys;
   bool on = false;
@@ -222,7 +222,8 @@ ReportResult write_report(const std::vector<fs::path>& dirs, const fs::path& out
   result.trials_in_sweep = static_cast<int>(manifest.trials.size());
   std::ostringstream csv, timing;
   const std::vector<std::string> columns = metric_columns(manifest.link_names);
-  csv << "index,id,group,goal_" << manifest.link_names[0] << ",goal_" << manifest.link_names[1];
+  csv << "index,id,group";
+  for (const auto& link : manifest.link_names) csv << ",goal_" << link;
   for (const auto& s : manifest.set_names) csv << ',' << csv_field(s);
   csv << ",crashed,error,git_commit";
   for (const std::string& c : columns) csv << ',' << c;
@@ -245,8 +246,8 @@ ReportResult write_report(const std::vector<fs::path>& dirs, const fs::path& out
     std::string commit = s.value("git_commit", "unknown");
     if (s.value("git_dirty", false)) commit += "-dirty";
     commits.insert(commit);
-    csv << t.index << ',' << csv_field(t.id) << ',' << csv_field(t.group) << ',' << format_number(t.goal[0]) << ','
-        << format_number(t.goal[1]);
+    csv << t.index << ',' << csv_field(t.id) << ',' << csv_field(t.group);
+    for (const double g : t.goal) csv << ',' << format_number(g);
     for (const auto& [set, option] : t.variations) csv << ',' << csv_field(option);
     csv << ',' << (crashed ? "true" : "false") << ',' << csv_field(s.value("error", "")) << ',' << csv_field(commit);
     for (const std::string& c : columns) csv << ',' << csv_value(s.contains(c) ? s[c] : Json());

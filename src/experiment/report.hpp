@@ -36,6 +36,6 @@ ReportResult write_report(const std::vector<std::filesystem::path>& dirs, const 
 // The summary.json keys that summary.csv has as metric columns, in order.
 // The summary.json keys summary.csv has, for a limb's link names (its R^2
 // columns carry them).
-std::vector<std::string> metric_columns(const std::array<std::string, 2>& link_names = {{"thigh", "shank"}});
+std::vector<std::string> metric_columns(const std::vector<std::string>& link_names = {"thigh", "shank"});
 
 }  // namespace limbmpc::experiment

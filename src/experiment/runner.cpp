@@ -55,10 +55,15 @@ std::vector<const TrialSpec*> shard_of(const Sweep& sweep, const RunOptions& o) 
 int print_dry_run(const Sweep& sweep, const std::vector<const TrialSpec*>& mine, const RunOptions& o) {
   std::cout << "# " << mine.size() << " of " << sweep.trials.size() << " trials (shard " << o.shard_index << "/"
             << o.shard_count << "), sweep hash " << sweep.hash << "\n";
-  std::cout << "index\tid\tgroup\tgoal_" << sweep.link_names[0] << "\tgoal_" << sweep.link_names[1] << "\tconfig_hash\n";
+  std::cout << "index\tid\tgroup";
+  for (const auto& link : sweep.link_names) std::cout << "\tgoal_" << link;
+  std::cout << "\tconfig_hash\n";
   for (const TrialSpec* t : mine)
-    std::cout << t->index << '\t' << t->id << '\t' << t->group << '\t' << t->goal_thigh << '\t' << t->goal_shank
-              << '\t' << t->hash << '\n';
+  {
+    std::cout << t->index << '\t' << t->id << '\t' << t->group;
+    for (const double g : t->goal) std::cout << '\t' << g;
+    std::cout << '\t' << t->hash << '\n';
+  }
   return 0;
 }
 

@@ -32,7 +32,7 @@ struct VariationSet {
 };
 struct Goal {
   std::string name;
-  double thigh, shank;
+  std::vector<double> q;  // one absolute angle per link
   bool from_grid = false;
 };
 
@@ -44,11 +44,18 @@ constexpr long kMaxTrials = 100000;
 // A count as digits (a product of list sizes may exceed every integer type).
 std::string count_text(double n) { return n < 1e15 ? std::to_string(static_cast<long long>(n)) : format_number(n); }
 
-std::string goal_label(double thigh, double shank) {
-  std::string out = "t";  // appends: GCC 12 warns falsely (-Wrestrict) on "t" + std::string
-  out += format_number(thigh);
-  out += "_s";
-  out += format_number(shank);
+// "t0.6_s0.5" for the leg (thigh, shank): each link's initial and its angle;
+// a link's whole name where two share an initial.
+std::string goal_label(const std::vector<double>& q, const std::vector<std::string>& links) {
+  std::string out;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    std::string tag = links[k].substr(0, 1);
+    for (std::size_t j = 0; j < links.size(); ++j)
+      if (j != k && links[j].substr(0, 1) == tag) tag = links[k];
+    if (k > 0) out += "_";
+    out += tag;
+    out += format_number(q[k]);
+  }
   return out;
 }
 
@@ -61,9 +68,14 @@ bool valid_id_part(const std::string& s) {
   return true;
 }
 
-std::vector<Goal> read_goals(Reader& sweep) {
+std::vector<Goal> read_goals(Reader& sweep, const sim::LimbDescription& limb) {
   std::vector<Goal> goals;
   std::set<std::string> names;
+  const int m = limb.link_count();
+  const std::vector<std::string> links = limb.link_names();
+  std::string shape = "[";
+  for (int k = 0; k < m; ++k) shape += (k ? ", " : "") + links[k];
+  shape += "]";
   // Two goals of one name would give two trials of one id.
   const auto add = [&](const Goal& g, const YAML::Node& at, const std::string& key) {
     if (!names.insert(g.name).second)
@@ -72,7 +84,7 @@ std::vector<Goal> read_goals(Reader& sweep) {
   };
   const YAML::Node list = sweep.raw("goals");
   if (list.IsDefined() && !list.IsNull()) {
-    if (!list.IsSequence()) sweep.fail("goals", "expected a list of goals ([thigh, shank] or {name, q})");
+    if (!list.IsSequence()) sweep.fail("goals", "expected a list of goals (" + shape + " or {name, q})");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string key = "goals[" + std::to_string(i) + "]";
       Goal g{};
@@ -80,9 +92,9 @@ std::vector<Goal> read_goals(Reader& sweep) {
       if (list[i].IsMap()) {
         Reader item(list[i], sweep.file(), sweep.key_path(key));
         item.read("name", g.name);
-        item.read("q", q, 2, Range{-3.2, 3.2});
+        item.read("q", q, m, Range{-3.2, 3.2});
         item.done();
-        if (q.size() != 2) item.fail("q", "is required: [thigh, shank]");
+        if (static_cast<int>(q.size()) != m) item.fail("q", "is required: " + shape);
         if (!g.name.empty() && !valid_id_part(g.name)) item.fail("name", "use letters, digits, _ . - + only");
       } else {
         // A bare [thigh, shank]: read it through a one-key mapping so that the
@@ -90,30 +102,55 @@ std::vector<Goal> read_goals(Reader& sweep) {
         YAML::Node holder;
         holder[key] = list[i];
         Reader tmp(holder, sweep.file(), sweep.path());
-        tmp.read(key, q, 2, Range{-3.2, 3.2});
+        tmp.read(key, q, m, Range{-3.2, 3.2});
         // The reader leaves q alone for a null item ("goals: [~]").
-        if (q.size() != 2) sweep.fail_node(list[i], key, "expected [thigh, shank] or {name, q}");
+        if (static_cast<int>(q.size()) != m) sweep.fail_node(list[i], key, "expected " + shape + " or {name, q}");
       }
-      g.thigh = q[0];
-      g.shank = q[1];
-      if (g.name.empty()) g.name = goal_label(g.thigh, g.shank);
+      g.q = q;
+      if (g.name.empty()) g.name = goal_label(g.q, links);
       add(g, list[i], key);
     }
   }
   if (sweep.has("goal_grid")) {
+    // One list of angles per link, keyed by the link's name; the grid's
+    // points are their product, less those past a joint's max_<joint> (or
+    // below its min_<joint>) on its relative angle. By default max_<joint>
+    // is the MPC's upper limit: for the leg's knee -0.01 rad, no
+    // hyperextended knee (Fig. 4's red line).
     Reader grid = sweep.map("goal_grid");
-    std::vector<double> thighs, shanks;
-    double max_knee = -0.01;
-    grid.read("thigh", thighs, -1, Range{-3.2, 3.2});
-    grid.read("shank", shanks, -1, Range{-3.2, 3.2});
-    grid.read("max_knee", max_knee, Range{-3.2, 3.2});
+    std::vector<std::vector<double>> values(m);
+    std::vector<double> lo(m, -INFINITY), hi(m, INFINITY);
+    for (int k = 0; k < m; ++k) grid.read(links[k], values[k], -1, Range{-3.2, 3.2});
+    for (int k = 1; k < m; ++k) {
+      hi[k] = limb.links[k].limits.second;
+      grid.read("max_" + limb.links[k].joint_name, hi[k], Range{-3.2, 3.2});
+      grid.read("min_" + limb.links[k].joint_name, lo[k], Range{-3.2, 3.2});
+    }
     grid.done();
-    if (thighs.empty() || shanks.empty()) grid.fail("thigh", "goal_grid needs thigh and shank lists");
-    if (static_cast<double>(thighs.size()) * static_cast<double>(shanks.size()) > kMaxTrials)
-      grid.fail("thigh", "the grid has more than " + count_text(kMaxTrials) + " goals");
-    for (double t : thighs)
-      for (double s : shanks)
-        if (s - t <= max_knee + 1e-12) add({goal_label(t, s), t, s, true}, grid.node(), "goal_grid");
+    double points = 1.0;
+    for (int k = 0; k < m; ++k) {
+      if (values[k].empty()) grid.fail(links[k], "goal_grid needs a list for each link: " + limb.link_list());
+      points *= static_cast<double>(values[k].size());
+    }
+    if (points > kMaxTrials) grid.fail(links[0], "the grid has more than " + count_text(kMaxTrials) + " goals");
+    std::vector<std::size_t> at(m, 0);
+    for (;;) {
+      Goal g;
+      g.from_grid = true;
+      bool inside = true;
+      for (int k = 0; k < m; ++k) g.q.push_back(values[k][at[k]]);
+      for (int k = 1; k < m; ++k) {
+        const double rel = g.q[k] - g.q[k - 1];
+        inside = inside && rel <= hi[k] + 1e-12 && rel >= lo[k] - 1e-12;
+      }
+      if (inside) {
+        g.name = goal_label(g.q, links);
+        add(g, grid.node(), "goal_grid");
+      }
+      int k = m - 1;  // the last link's angle fastest, as thigh-major before
+      while (k >= 0 && ++at[k] == values[k].size()) at[k--] = 0;
+      if (k < 0) break;
+    }
   } else {
     sweep.raw("goal_grid");
   }
@@ -187,13 +224,16 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   const YAML::Node root = load();
   Reader top(root, name);
   Reader sweep = top.map("sweep");
-  // goal_grid's keys and its hyperextension filter are the leg's (the
-  // knee's limit); another limb lists its goals.
-  if (const YAML::Node limb = static_cast<const YAML::Node&>(root)["limb"];
-      sweep.has("goal_grid") && limb && limb.IsScalar() && limb.Scalar() != sim::right_leg().name)
-    sweep.fail("goal_grid", "is a grid of the leg's thigh and shank angles (filtered at the knee's limit); for '" +
-                                limb.Scalar() + "' list the goals in sweep.goals");
-  std::vector<Goal> goals = read_goals(sweep);
+  // The goals are the limb's: one angle per link, grid keys its link names.
+  const sim::LimbDescription* limb = nullptr;
+  try {
+    limb = sim::find_limb(limb_of_tree(root, name));
+  } catch (const std::exception&) {
+    limb = nullptr;  // the base config's read names the problem with its line
+  }
+  if (limb == nullptr) read_config_node(split(load()).first, name, /*check_movement=*/false);
+  if (limb == nullptr) limb = &sim::right_leg();
+  std::vector<Goal> goals = read_goals(sweep, *limb);
   const std::vector<VariationSet> sets = read_variations(sweep);
   // group_by: one name or a list of them; a trial's group is its goal's
   // and/or options' names, in that order, joined by '-'.
@@ -232,12 +272,11 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
   // The base config must be valid by itself (the sweep section aside).
   // Its own goal need not be a movement: the sweep's goals replace it.
   const Config base_config = read_config_node(split(load()).first, name, /*check_movement=*/false);
-  out.link_names = limb_description(base_config).link_names;
+  out.link_names = limb_description(base_config).link_names();
   if (goals.empty()) {
     // The base's own goal is the sweep's: refused, with its line, if it would not move the leg.
     if (!movement_problem(base_config.protocol).empty()) read_config_node(split(load()).first, name);
-    goals.push_back({goal_label(base_config.protocol.goal[0], base_config.protocol.goal[1]),
-                     base_config.protocol.goal[0], base_config.protocol.goal[1]});
+    goals.push_back({goal_label(base_config.protocol.goal, out.link_names), base_config.protocol.goal});
   }
   double count = static_cast<double>(goals.size());
   for (const auto& s : sets) count *= static_cast<double>(s.options.size());
@@ -267,7 +306,9 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
     }
     // After the variations: an option that sets all of `protocol` must not
     // take the trial back to the base config's goal under this goal's name.
-    apply_override(trial_root, "protocol.goal=[" + format_number(g.thigh) + ", " + format_number(g.shank) + "]");
+    std::string goal = "protocol.goal=[";
+    for (std::size_t k = 0; k < g.q.size(); ++k) goal += (k ? ", " : "") + format_number(g.q[k]);
+    apply_override(trial_root, goal + "]");
     return trial_root;
   };
 
@@ -286,8 +327,7 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
       TrialSpec t;
       t.index = static_cast<int>(out.trials.size());
       t.goal_name = g.name;
-      t.goal_thigh = g.thigh;
-      t.goal_shank = g.shank;
+      t.goal = g.q;
       t.id = g.name;
       for (std::size_t k = 0; k < sets.size(); ++k) {
         const Option& o = sets[k].options[choice[k]];
@@ -339,7 +379,7 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
     }
   }
   if (out.trials.empty())
-    throw yaml::ConfigError(yaml::location(sweep.node(), name) + ": sweep: no trial moves the leg (every goal of the "
+    throw yaml::ConfigError(yaml::location(sweep.node(), name) + ": sweep: no trial moves the " + limb->noun + " (every goal of the "
                             "grid is at its trial's start pose)");
   YAML::Emitter e;
   e << (root.IsMap() && root["sweep"] ? root["sweep"] : YAML::Node(YAML::NodeType::Map));

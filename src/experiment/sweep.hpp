@@ -5,7 +5,7 @@
 //
 //   sweep:
 //     goals: [{name: goal1, q: [0.628, 0.385]}, [0.471, -0.443]]
-//     goal_grid: {thigh: [0.157, 0.314], shank: [-0.4, 0.0], max_knee: -0.01}
+//     goal_grid: {thigh: [0.157, 0.314], shank: [-0.4, 0.0], max_knee: -0.01}   # a list per link
 //     variations:
 //       - name: stiffness
 //         options:
@@ -27,7 +27,7 @@ struct TrialSpec {
   std::string id;                     // e.g. goal1-k500
   std::string group;                  // table row it belongs to ("" without groups)
   std::string goal_name;
-  double goal_thigh = 0.0, goal_shank = 0.0;
+  std::vector<double> goal;           // one absolute angle per link
   std::vector<std::string> labels;    // one option name per variation set
   Config config;
   std::string config_text;            // dump_config(config)
@@ -37,7 +37,7 @@ struct TrialSpec {
 struct Sweep {
   std::vector<TrialSpec> trials;
   std::vector<std::string> set_names;
-  std::array<std::string, 2> link_names = {"thigh", "shank"};  // the limb's (one per sweep)
+  std::vector<std::string> link_names = {"thigh", "shank"};  // the limb's (one per sweep)
   std::string group_by;               // "goal", a set name, "none", or names joined by ","
   std::string resolved;               // config.yaml: the base config and the sweep section
   std::string hash;                   // of every trial's id and config

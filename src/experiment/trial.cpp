@@ -1,5 +1,6 @@
 #include "experiment/trial.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,11 +32,7 @@ const char* to_string(Phase phase) {
 
 namespace {
 
-limb::JointVector joints(const std::vector<double>& v) {
-  limb::JointVector q(2);
-  q << v[0], v[1];
-  return q;
-}
+limb::JointVector joints(const std::vector<double>& v) { return limb::joint_vector(v); }
 
 bool finite(const sim::Measurement& r) {
   if (!r.q.allFinite()) return false;
@@ -60,12 +57,15 @@ class TrialRunner {
         hooks_(hooks),
         sensing_(config.sensing, config.scene.timestep),
         sensed_on_(config.sensing.active()),
-        model_(controller_limb(config)) {}
+        model_(controller_limb(config)),
+        limb_(*world_.scene().ids().limb),
+        no_contact_since_(limb_.paddle_count(), -1.0) {}
 
   TrialResult run() {
     TrialResult out;
     // Named first: a trial that ends before it moves still speaks of its limb.
-    out.link_names = world_.scene().ids().limb->link_names;
+    out.link_names = limb_.link_names();
+    out.paddle_names = paddle_names(config_);
     TrialMetrics& m = out.metrics;
     const limb::JointVector start = joints(config_.protocol.start), goal = joints(config_.protocol.goal);
     m.allowed_time = allowed_time(config_.protocol);
@@ -92,7 +92,7 @@ class TrialRunner {
       }
     }
 
-    world_.set_limb_pose(start[0], start[1]);
+    world_.set_limb_pose(start);
     const Placement placement = place_paddles(world_);
     // Can paddles that only push hold the limb still at the goal? The static
     // balance of the limb MuJoCo simulates (as the placement reads it) says
@@ -107,8 +107,7 @@ class TrialRunner {
         const double press = -f.segment<2>(2 * i).dot(n.segment<2>(2 * i));
         if (press >= 0.0) continue;
         m.reachable = false;
-        m.unreachable_reason = "holding the " + world_.scene().ids().limb->noun + " at the goal needs the " +
-                               placement.true_leg.links[placement.true_leg.contacts[i].link].name +
+        m.unreachable_reason = "holding the " + limb_.noun + " at the goal needs the " + out.paddle_names[i] +
                                " paddle to pull (normal force " + two_decimals(press) + " N); paddles only push";
       }
       if (!m.reachable && config_.protocol.skip_unreachable) {
@@ -141,7 +140,7 @@ class TrialRunner {
     next_mpc_ = time_zero_;
     // The trial proper starts afresh: nothing the settling did counts.
     streak_ = 0;
-    no_contact_since_[0] = no_contact_since_[1] = -1.0;
+    std::fill(no_contact_since_.begin(), no_contact_since_.end(), -1.0);
 
     // The controller under test sees the sensing stage's output, the metrics
     // the true state; the stage starts here, its delay line full of now.
@@ -212,11 +211,11 @@ class TrialRunner {
       out.metrics.failure = "simulation unstable (a non-finite reading)";
       return false;
     }
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < limb_.paddle_count(); ++i) {
       if (reading_.paddles[i].contacts > 0) no_contact_since_[i] = -1.0;
       else if (no_contact_since_[i] < 0.0) no_contact_since_[i] = world_.time();
       if (no_contact_since_[i] >= 0.0 && world_.time() - no_contact_since_[i] > config_.metrics.lost_contact_time) {
-        out.metrics.failure = "lost contact (" + world_.scene().ids().limb->link_names[i] + " paddle)";
+        out.metrics.failure = "lost contact (" + out.paddle_names[i] + " paddle)";
         return false;
       }
     }
@@ -235,13 +234,13 @@ class TrialRunner {
     if (sensed) {
       state_.force = sensing_.output().force;
     } else {
-      state_.force.resize(4);
-      for (int i = 0; i < 2; ++i) state_.force.segment<2>(2 * i) = reading_.paddles[i].force;
+      state_.force.resize(2 * n_paddles());
+      for (int i = 0; i < n_paddles(); ++i) state_.force.segment<2>(2 * i) = reading_.paddles[i].force;
     }
     const auto t0 = std::chrono::steady_clock::now();
     controller.step(state_, target - state_.q, step_);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    for (int i = 0; i < 2; ++i)
+    for (int i = 0; i < n_paddles(); ++i)
       world_.controller().set_equilibrium(i, world_.controller().equilibrium(i) + step_.dx_eq.segment<2>(2 * i));
     TrialMetrics& m = out.metrics;
     streak_ = step_.kind == mpc::StepKind::hard ? 0 : streak_ + 1;
@@ -256,13 +255,18 @@ class TrialRunner {
     r.waypoint = waypoint;
     r.q = reading_.q;
     r.q_des = target;
-    r.x_eq.resize(4);
-    r.paddle.resize(4);
-    r.force.resize(4);
+    const int n = n_paddles();
+    r.x_eq.resize(2 * n);
+    r.paddle.resize(2 * n);
+    r.force.resize(2 * n);
+    r.normal_force.resize(n);
+    r.tangential_force.resize(n);
+    r.slip.resize(n);
+    r.contact_shift.resize(n);
     // Normal and tangential parts along the controller's model's normals, at the true angles.
     const limb::ContactVector normals = model_.contact_normals(reading_.q);
     const limb::ContactVector tangents = model_.contact_tangents(reading_.q);
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < n; ++i) {
       r.force.segment<2>(2 * i) = reading_.paddles[i].force;
       r.x_eq.segment<2>(2 * i) = world_.controller().equilibrium(i);
       r.paddle.segment<2>(2 * i) = reading_.paddles[i].position;
@@ -301,7 +305,7 @@ class TrialRunner {
       if (follower.at_goal(reading_.q)) return true;
       if (world_.time() - begin > cap) {
         out.metrics.failure = std::string("timeout in ") + to_string(phase) +
-                              (out.metrics.platform_contact ? " (the leg touched the platform)" : "");
+                              (out.metrics.platform_contact ? " (the " + limb_.noun + " touched the platform)" : "");
         return false;
       }
       const limb::JointVector& target = follower.update(reading_.q);
@@ -335,6 +339,8 @@ class TrialRunner {
     }
   }
 
+  int n_paddles() const { return limb_.paddle_count(); }
+
   TrialResult& finish(TrialResult& out) {
     compute_metrics(config_, out);
     out.metrics.simulated_time = elapsed();
@@ -351,13 +357,14 @@ class TrialRunner {
   mpc::MeasuredState state_;
   mpc::ControlStep step_;
   int streak_ = 0;
-  double no_contact_since_[2] = {-1.0, -1.0};
   TrialHooks hooks_;
   Phase phase_ = Phase::settle;
   bool started_ = false;
   sim::SensingStage sensing_;
   bool sensed_on_ = false;
   limb::LimbModel model_;  // the controller's model (for the recorded normal forces)
+  const sim::LimbDescription& limb_;
+  std::vector<double> no_contact_since_;  // per paddle: when it lost contact (-1: it has contact)
   std::vector<limb::JointVector> corners_;  // the path's corners, start to goal
 };
 

@@ -24,19 +24,19 @@ struct StepRecord {
   double time = 0.0;          // s since the trial started (after settling)
   Phase phase = Phase::lift;
   int waypoint = 0;
-  limb::Vec2 q, q_des;        // measured angles and the active waypoint
+  limb::JointVector q, q_des; // measured angles and the active waypoint, one per link
   limb::ContactVector x_eq;   // equilibrium positions after this step (world x-z)
   limb::ContactVector paddle; // paddle centres
   limb::ContactVector force;  // measured force on the leg per paddle
-  limb::Vec2 normal_force, tangential_force;  // -n'f and c'f per paddle (model normals)
-  limb::Vec2 q_predicted;     // the controller's predictions (NaN if it makes none)
+  limb::ContactScalars normal_force, tangential_force;  // -n'f and c'f per paddle (model normals)
+  limb::JointVector q_predicted;  // the controller's predictions (NaN if it makes none)
   limb::ContactVector f_predicted;
   mpc::StepKind kind = mpc::StepKind::hard;
   std::vector<mpc::Diagnostic> diagnostics;  // the controller's, named in TrialResult
-  limb::Vec2 sensed_q;        // with a sensing stage: what the controller was given
+  limb::JointVector sensed_q; // with a sensing stage: what the controller was given
   limb::ContactVector sensed_force;
-  limb::Vec2 slip;            // m, paddle centre along the link since the start
-  limb::Vec2 contact_shift;   // m, contact point along the link since the start
+  limb::ContactScalars slip;          // m, paddle centre along the link since the start
+  limb::ContactScalars contact_shift; // m, contact point along the link since the start
   bool platform = false;
   double solve_seconds = 0.0; // wall clock: written to timing.csv only
 };
@@ -64,7 +64,7 @@ struct TrialMetrics {
   double mean_slip_cm = 0.0;    // mean over paddles of each paddle's largest slip
   double max_slip_cm = 0.0;
   double max_contact_shift_cm = 0.0;  // largest centre-of-pressure shift (not used for success)
-  double r2[2][2] = {{0, 0}, {0, 0}};  // [lift, lower][thigh, shank]
+  limb::JointVector r2[2];      // [lift, lower], one R^2 per link
   double mean_r2 = 0.0;
   double max_force = 0.0;       // N, largest paddle force at an MPC step
   bool platform_contact = false;
@@ -89,7 +89,8 @@ struct TrialTiming {
 };
 
 struct TrialResult {
-  std::array<std::string, 2> link_names = {"thigh", "shank"};  // the limb's (columns, keys)
+  std::vector<std::string> link_names = {"thigh", "shank"};     // the limb's (columns, keys)
+  std::vector<std::string> paddle_names = {"thigh", "shank"};   // per paddle (sim::LimbDescription::paddle_label)
   std::vector<std::string> diagnostic_names;  // the controller's steps.csv columns
   bool sensed = false;                         // a sensing stage ran: steps.csv has its columns
   std::vector<StepRecord> steps;

@@ -12,7 +12,7 @@ struct TrialIdentity {
   int index = 0;
   std::string id;
   std::string group;  // table row it belongs to ("" without groups)
-  double goal[2] = {0.0, 0.0};
+  std::vector<double> goal = {0.0, 0.0};  // one angle per link
   std::vector<std::pair<std::string, std::string>> variations;  // set name, option name
   std::string config_hash;
 };

@@ -37,16 +37,24 @@ std::string steps_csv_text(const TrialResult& trial) {
   std::ostringstream s;
   // The controller's diagnostics sit between its step kind and the slip
   // columns; a sensing stage's columns come last.
-  const std::string a = trial.link_names[0], b = trial.link_names[1];
-  // Per link ("q_thigh,q_shank") and per link and axis ("f_thigh_x,...").
-  const auto links = [&](const std::string& prefix) { return "," + prefix + a + "," + prefix + b; };
+  // Per link ("q_thigh,q_shank"), per paddle ("fn_thigh,fn_shank") and per
+  // paddle and axis ("f_thigh_x,f_thigh_z,...").
+  const auto names = [](const std::vector<std::string>& of, const std::string& prefix) {
+    std::string out;
+    for (const auto& n : of) out += "," + prefix + n;
+    return out;
+  };
+  const auto links = [&](const std::string& prefix) { return names(trial.link_names, prefix); };
+  const auto paddles = [&](const std::string& prefix) { return names(trial.paddle_names, prefix); };
   const auto axes = [&](const std::string& prefix) {
-    return "," + prefix + a + "_x," + prefix + a + "_z," + prefix + b + "_x," + prefix + b + "_z";
+    std::string out;
+    for (const auto& n : trial.paddle_names) out += "," + prefix + n + "_x," + prefix + n + "_z";
+    return out;
   };
   s << "time,phase,waypoint" << links("q_") << links("qdes_") << axes("xeq_") << axes("paddle_") << axes("f_")
-    << links("fn_") << links("ft_") << links("qpred_") << axes("fpred_") << ",step";
+    << paddles("fn_") << paddles("ft_") << links("qpred_") << axes("fpred_") << ",step";
   for (const std::string& name : trial.diagnostic_names) s << ',' << name;
-  s << links("slip_") << links("contact_shift_") << ",platform";
+  s << paddles("slip_") << paddles("contact_shift_") << ",platform";
   if (trial.sensed) s << links("sensed_q_") << axes("sensed_f_");
   s << '\n';
   for (const StepRecord& r : trial.steps) {
@@ -88,7 +96,9 @@ Json summary_json(const TrialResult& trial, const TrialMeta& meta) {
   j["index"] = t.index;
   j["id"] = t.id;
   j["group"] = t.group;
-  j["goal"] = {json_number(t.goal[0]), json_number(t.goal[1])};
+  Json goal = Json::array();
+  for (const double g : t.goal) goal.push_back(json_number(g));
+  j["goal"] = goal;
   Json v = Json::object();
   for (const auto& [set, option] : t.variations) v[set] = option;
   j["variations"] = v;
@@ -117,10 +127,10 @@ Json summary_json(const TrialResult& trial, const TrialMeta& meta) {
   j["mean_slip_cm"] = json_number(m.mean_slip_cm);
   j["max_slip_cm"] = json_number(m.max_slip_cm);
   j["max_contact_shift_cm"] = json_number(m.max_contact_shift_cm);
-  j["r2_lift_" + trial.link_names[0]] = json_number(m.r2[0][0]);
-  j["r2_lift_" + trial.link_names[1]] = json_number(m.r2[0][1]);
-  j["r2_lower_" + trial.link_names[0]] = json_number(m.r2[1][0]);
-  j["r2_lower_" + trial.link_names[1]] = json_number(m.r2[1][1]);
+  for (std::size_t k = 0; k < trial.link_names.size(); ++k) {
+    j["r2_lift_" + trial.link_names[k]] = json_number(k < std::size_t(m.r2[0].size()) ? m.r2[0][k] : 0.0);
+    j["r2_lower_" + trial.link_names[k]] = json_number(k < std::size_t(m.r2[1].size()) ? m.r2[1][k] : 0.0);
+  }
   j["mean_r2"] = json_number(m.mean_r2);
   j["max_force"] = json_number(m.max_force);
   j["platform_contact"] = m.platform_contact;

@@ -7,8 +7,8 @@
 
 namespace limbmpc::experiment {
 
-// Throws yaml::ConfigError-free std::invalid_argument when the config's
-// paddles do not match the scene's two (thigh, shank).
+// Throws std::invalid_argument when the config's links and paddles are not
+// as many as the scene's limb has.
 sim::WorldConfig world_config(const Config& config);
 
 }  // namespace limbmpc::experiment

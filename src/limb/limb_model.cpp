@@ -41,7 +41,7 @@ ContactVector LimbModel::contact_points(const JointVector& q) const {
   ContactVector x(contact_rows());
   for (int i = 0; i < contacts(); ++i) {
     const ContactParams& c = params_.contacts[i];
-    const double r = params_.links[c.link].radius;
+    const double r = params_.contact_radius(i);
     x.segment<2>(kContactDim * i) = joint_position(q, c.link) + c.distance * direction(q[c.link]) +
                                     r * underside_normal(q[c.link]);
   }
@@ -54,7 +54,7 @@ ContactJacobian LimbModel::contact_jacobian(const JointVector& q) const {
     const ContactParams& c = params_.contacts[i];
     for (int j = 0; j < c.link; ++j)
       jac.block<2, 1>(kContactDim * i, j) = params_.links[j].length * direction_derivative(q[j]);
-    const double r = params_.links[c.link].radius;
+    const double r = params_.contact_radius(i);
     // d/dq of r * (sin q, -cos q) is r * (cos q, sin q).
     jac.block<2, 1>(kContactDim * i, c.link) =
         c.distance * direction_derivative(q[c.link]) + r * direction(q[c.link]);
@@ -72,7 +72,7 @@ JointMatrix LimbModel::jacobian_transpose_derivative(const JointVector& q,
     const Vec2 fi = f.segment<2>(kContactDim * i);
     for (int j = 0; j < c.link; ++j)
       result(j, j) -= params_.links[j].length * direction(q[j]).dot(fi);
-    const double r = params_.links[c.link].radius;
+    const double r = params_.contact_radius(i);
     result(c.link, c.link) -=
         (c.distance * direction(q[c.link]) + r * underside_normal(q[c.link])).dot(fi);
   }

@@ -44,6 +44,7 @@ void validate(const LimbParams& p) {
     require(finite_positive(l.length), f + ".length", "must be > 0");
     require(finite_positive(l.mass), f + ".mass", "must be > 0");
     require(std::isfinite(l.radius) && l.radius >= 0.0, f + ".radius", "must be >= 0");
+    require(std::isfinite(l.reach) && l.reach >= 0.0, f + ".reach", "must be >= 0");
     require(std::isfinite(l.com_fraction) && l.com_fraction >= 0.0 && l.com_fraction <= 1.0,
             f + ".com_fraction", "must lie in [0, 1]");
   }
@@ -52,8 +53,10 @@ void validate(const LimbParams& p) {
     const std::string f = "contacts[" + std::to_string(i) + "]";
     require(c.link >= 0 && c.link < m, f + ".link", "names no link of the chain");
     require(std::isfinite(c.distance) && c.distance >= 0.0 &&
-                c.distance <= p.links[c.link].length,
+                c.distance <= p.links[c.link].contact_reach(),
             f + ".distance", "must lie on its link, in [0, length]");
+    require(std::isnan(c.radius) || (std::isfinite(c.radius) && c.radius >= 0.0), f + ".radius",
+            "must be >= 0 (or unset: the link's)");
     require(c.stiffness.allFinite(), f + ".stiffness", "must be finite");
     require(c.stiffness.isApprox(c.stiffness.transpose()), f + ".stiffness",
             "must be symmetric");

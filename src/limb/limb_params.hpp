@@ -1,6 +1,7 @@
 // Parameters of the quasistatic planar limb (paper Sec. III-A, IV-A).
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,11 @@ struct LinkParams {
   double mass = 0.0;          // kg
   double com_fraction = 0.5;  // centre of mass as a fraction of length from the proximal joint
   double radius = 0.0;        // m, contact surface lies this far below the link axis
+  // m along the link that a contact may lie (0: its length). The last link
+  // may carry a rigid distal body past its joint-to-joint length (a welded
+  // foot whose heel a paddle supports).
+  double reach = 0.0;
+  double contact_reach() const { return reach > length ? reach : length; }
 };
 
 // A point contact on the underside of a link, with the stiffness of the
@@ -25,6 +31,9 @@ struct ContactParams {
   int link = 0;               // index into LimbParams::links
   double distance = 0.0;      // m along the link from its proximal joint
   Mat2 stiffness = Mat2::Identity() * 1000.0;  // K_i, N/m
+  // m below the link axis where the contact surface is; NaN: the link's
+  // radius. A paddle under the heel presses far below the shank's axis.
+  double radius = std::numeric_limits<double>::quiet_NaN();
 };
 
 // How g(q) is formed.
@@ -44,6 +53,12 @@ struct LimbParams {
   GravityForm gravity_form = GravityForm::paper_eq20;
   // h(q): passive joint moments (Eq. 5). Null means h = 0, the paper's ragdoll.
   std::shared_ptr<const PassiveMoment> passive;
+
+  // The contact surface's depth below its link's axis at contact i.
+  double contact_radius(int i) const {
+    const ContactParams& c = contacts[i];
+    return c.radius == c.radius ? c.radius : links[c.link].radius;
+  }
 };
 
 // The paper's leg: thigh and shank (with foot) of a 50th-percentile male,

@@ -29,7 +29,19 @@ using JointPerContact =
 using ContactMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
                                     kMaxContactRows, kMaxContactRows>;
 
+// One number per contact (normal force, slip, ...).
+using ContactScalars = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContacts, 1>;
+
 using Vec2 = Eigen::Vector2d;
+
+// A pose given as a list (a config's start or goal, a --q option).
+template <class List>
+JointVector joint_vector(const List& angles) {
+  JointVector q(static_cast<Eigen::Index>(angles.size()));
+  Eigen::Index k = 0;
+  for (const double a : angles) q[k++] = a;
+  return q;
+}
 using Mat2 = Eigen::Matrix2d;
 
 }  // namespace limbmpc::limb

@@ -44,13 +44,13 @@ const std::string& ClearanceProbe::geom_name(int geom) const {
   return geom >= 0 && geom < static_cast<int>(names_.size()) ? names_[geom] : none;
 }
 
-Clearance ClearanceProbe::at(double q0, double q1) {
+Clearance ClearanceProbe::at(const limb::JointVector& q) {
   const SceneIds& ids = scene_.ids();
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   mj_resetData(m, d);
-  d->qpos[ids.joint_qpos[0]] = q0;
-  d->qpos[ids.joint_qpos[1]] = q1 - q0;
+  d->qpos[ids.joint_qpos[0]] = q[0];
+  for (int k = 1; k < ids.link_count(); ++k) d->qpos[ids.joint_qpos[k]] = q[k] - q[k - 1];
   for (const PaddleIds& p : ids.paddles) d->qpos[p.qpos_z] = -1.0;
   Forward f{m, d};
   guarded_call(forward_call, &f);

@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "limb/limb_types.hpp"
 #include "sim/scene.hpp"
 
 namespace limbmpc::sim {
@@ -22,9 +23,10 @@ class ClearanceProbe {
   // Distances beyond `range` (m) are reported as `range`.
   explicit ClearanceProbe(const Scene& scene, double range = 0.25);
 
-  // The leg at absolute angles (thigh, shank), the pelvis at rest, the foot
-  // at the ankle limit gravity takes it to (as World::set_limb_pose).
-  Clearance at(double thigh, double shank);
+  // The limb at absolute angles q (one per link), the pelvis at rest, a
+  // hinged distal body at the limit gravity takes it to (as
+  // World::set_limb_pose).
+  Clearance at(const limb::JointVector& q);
   const std::string& geom_name(int geom) const;
 
  private:

@@ -1,5 +1,7 @@
 #include "sim/human_scene.hpp"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -213,7 +215,9 @@ LegShapeScale leg_shape_scale(const limb::BodySegments& b) {
 
 std::string human_scene_mjcf(const limb::BodySegments& b, const LimbDescription& limb) {
   const Layout l = layout(b);
-  const bool arm_scene = limb.name == right_arm().name;
+  if (limb.generated.empty())
+    throw std::invalid_argument("the " + limb.name + " has no generated scene (its limb file sets no `generated`)");
+  const bool arm_scene = limb.generated == "arm";
   std::ostringstream x;
   x << "<!--\n"
     << "  limbmpc scene, generated: a supine " << limb::to_string(b.sex) << ", " << num(b.stature) << " m, "
@@ -323,9 +327,11 @@ std::string human_scene_mjcf(const limb::BodySegments& b, const LimbDescription&
   const double paddle_x[2] = {arm_scene ? l.shoulder + 0.145 : 0.2,
                               arm_scene ? l.shoulder + b.upper_arm.length + 0.13 : b.thigh.length + 0.198};
   const double paddle_y = arm_scene ? -0.22 * l.w : -l.hip_y;
-  for (int i = 0; i < 2; ++i) {
-    const std::string& n = limb.paddles[i];
-    x << "    <body name=\"" << n << "\" pos=\"" << vec(paddle_x[i], paddle_y, -l.h) << "\">\n"
+  for (int i = 0; i < limb.paddle_count(); ++i) {
+    const std::string& n = limb.paddles[i].body;
+    // Parked below the limb, apart from each other; the trial places them.
+    const double parked_x = i < 2 ? paddle_x[i] : paddle_x[1] + 0.2 * (i - 1);
+    x << "    <body name=\"" << n << "\" pos=\"" << vec(parked_x, paddle_y, -l.h) << "\">\n"
       << "      <joint name=\"" << n << "_x\" type=\"slide\" axis=\"1 0 0\" damping=\"0\"/>\n"
       << "      <joint name=\"" << n << "_z\" type=\"slide\" axis=\"0 0 1\" damping=\"0\"/>\n"
       << "      <joint name=\"" << n << "_pitch\" type=\"hinge\" axis=\"0 -1 0\" damping=\"0\"/>\n"

@@ -1,19 +1,22 @@
 #include "sim/impedance.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace limbmpc::sim {
 
-ImpedanceController::ImpedanceController(const Scene& scene, const std::array<PaddleGains, 2>& gains)
+ImpedanceController::ImpedanceController(const Scene& scene, const std::vector<PaddleGains>& gains)
     : ids_(scene.ids()), gains_(gains) {
+  if (static_cast<int>(gains_.size()) != ids_.paddle_count())
+    throw std::invalid_argument("the scene's " + ids_.limb->name + " has " + std::to_string(ids_.paddle_count()) +
+                                " paddles; gains were given for " + std::to_string(gains_.size()));
   gravity_ = -scene.model()->opt.gravity[2];
-  for (int i = 0; i < 2; ++i) {
-    const auto& o = ids_.paddles[i].origin;
-    x_eq_[i] = limb::Vec2(o[0], o[2]);
-  }
+  for (const PaddleIds& p : ids_.paddles) x_eq_.emplace_back(p.origin[0], p.origin[2]);
 }
 
 void ImpedanceController::configure(mjModel* m) {
   gravity_ = -m->opt.gravity[2];
-  for (int i = 0; i < 2; ++i) m->dof_damping[ids_.paddles[i].dof_pitch] = gains_[i].hinge_damping;
+  for (int i = 0; i < paddles(); ++i) m->dof_damping[ids_.paddles[i].dof_pitch] = gains_[i].hinge_damping;
 }
 
 limb::Vec2 ImpedanceController::paddle_position(const mjData* d, int i) const {
@@ -27,7 +30,7 @@ limb::Vec2 ImpedanceController::paddle_velocity(const mjData* d, int i) const {
 }
 
 void ImpedanceController::apply(const mjModel*, mjData* d) const {
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < paddles(); ++i) {
     const PaddleIds& p = ids_.paddles[i];
     const limb::Vec2 f = gains_[i].stiffness * (x_eq_[i] - paddle_position(d, i)) -
                          gains_[i].damping * paddle_velocity(d, i) +

@@ -9,7 +9,7 @@
 // 0.0019 ~ 10 for the 1 kg, 0.15 m paddle at 1 kHz.
 #pragma once
 
-#include <array>
+#include <vector>
 
 #include "limb/limb_types.hpp"
 #include "sim/scene.hpp"
@@ -24,7 +24,8 @@ struct PaddleGains {
 
 class ImpedanceController {
  public:
-  ImpedanceController(const Scene& scene, const std::array<PaddleGains, 2>& gains);
+  // One gain per paddle of the scene's limb, in its order.
+  ImpedanceController(const Scene& scene, const std::vector<PaddleGains>& gains);
 
   // Writes the hinge damping into the model and takes its gravity for G_hat
   // (call once per model copy, after its gravity is set).
@@ -38,11 +39,12 @@ class ImpedanceController {
   const limb::Vec2& equilibrium(int i) const { return x_eq_[i]; }
   void set_equilibrium(int i, const limb::Vec2& x_eq) { x_eq_[i] = x_eq; }
   const PaddleGains& gains(int i) const { return gains_[i]; }
+  int paddles() const { return static_cast<int>(gains_.size()); }
 
  private:
   const SceneIds& ids_;
-  std::array<PaddleGains, 2> gains_;
-  std::array<limb::Vec2, 2> x_eq_;
+  std::vector<PaddleGains> gains_;
+  std::vector<limb::Vec2> x_eq_;
   double gravity_ = 9.81;
 };
 

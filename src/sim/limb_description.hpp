@@ -1,45 +1,100 @@
-// Which limb of the scene the robot moves, by the names the MJCF gives it:
-// the world, the sensor, the paddle placement and the trial's records read
-// these instead of knowing they hold a leg. A limb is two links in the
-// scene's x-z plane, each turned by a hinge about -y (a positive angle lifts
-// it off the platform), with one paddle under each link.
+// Which limb of the scene the robot moves, as data: a limb file
+// (models/<name>.limb.yaml, or any file a config names) lists its links in
+// order with the bodies and hinges that carry them in the MJCF scene, the
+// words used for it in messages, its paddles, its start and goal poses and
+// the MPC's joint limits. The world, the sensor, the placement, the
+// controller's nominal model and every record read it; nothing else knows
+// how many links or paddles a limb has. models/README.md documents the keys.
 //
-// Angle convention (both limbs): a link's angle is that of its body's x axis
-// from the platform (+x, toward the feet), positive up; the second hinge is
-// relative, so its joint angle is q[1] - q[0]. The base is the free body
-// that carries the trunk and the limb's first hinge; its displacement is
-// the trunk's.
+// Angle convention (every limb): a link's angle is that of its body's x axis
+// from the platform (+x, toward the feet), positive up; each hinge after the
+// first is relative, so joint k's angle is q[k] - q[k-1]. The base is the
+// free body that carries the trunk and the limb's first hinge; its
+// displacement is the trunk's.
 #pragma once
 
-#include <array>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "limb/limb_params.hpp"
 
 namespace limbmpc::sim {
 
-struct LimbDescription {
-  std::string name;                       // "right_leg": the config's `limb`
-  std::string base_body;                  // the free trunk body (pelvis)
-  std::string root_joint;                 // its free joint
-  std::array<std::string, 2> link_bodies; // proximal first: r_thigh, r_shin
-  std::array<std::string, 2> joints;      // the hinge that turns each link
-  std::array<std::string, 2> joint_names; // hip, knee: config keys (controller.limits.<name>)
-  std::array<std::string, 2> link_names;  // thigh, shank: columns and paddle targets
-  std::string distal_body;                // carried by the last link: r_foot, r_hand
-  std::string distal_joint;               // its hinge ("" when it is welded)
-  std::array<std::string, 2> paddles;     // paddle bodies, one per link
-  std::string noun;                       // "leg", "arm": for messages and captions
+struct LinkDescription {
+  std::string name;        // thigh: columns, paddle targets, goal-grid keys
+  std::string body;        // r_thigh: the MJCF body whose x axis is the link
+  std::string joint;       // r_hip: the hinge that turns it
+  std::string joint_name;  // hip: config keys (controller.limits.<joint_name>)
+  std::pair<double, double> limits;  // the MPC's range of the joint's angle (Eq. 10), rad
+  // The controller's nominal link for the scene's own body (its length,
+  // mass, centre of mass and contact radius); a generated body's come from
+  // de Leva's segments instead (experiment/human.hpp).
+  limb::LinkParams nominal;
+  // m along the link from its joint that the link ends in the scene: only
+  // for a last link without a distal body (the foot as a link), where no
+  // child joint says it.
+  double scene_length = 0.0;
 };
 
-// The paper's limb: the right leg of models/supine_human.xml.
-const LimbDescription& right_leg();
-// The right arm of models/supine_human_arm.xml (shoulder and elbow flexion).
+struct PaddleDescription {
+  std::string body;        // paddle_thigh: its body, geom and joints <body>_x, _z, _pitch
+  std::string link;        // the link it supports, by name
+  double distance = 0.0;   // m from that link's joint
+  double stiffness = 1000.0, damping = 600.0;  // N/m, N s/m (Eq. 23)
+  // m below the link axis the controller's model puts this contact; NaN:
+  // the link's radius (a heel paddle under a lumped shank needs its own).
+  double radius = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct LimbDescription {
+  std::string name;        // "right_leg": what a config's `limb` names
+  std::string file;        // the limb file it was read from
+  std::string noun;        // "leg", "arm": for messages and captions
+  std::string scene;       // its built-in scene, a file beside the limb file
+  std::string base_body;   // the free trunk body (pelvis)
+  std::string root_joint;  // its free joint
+  std::vector<LinkDescription> links;  // proximal first
+  std::string distal_body;   // carried by the last link (r_foot, r_hand); "" for none
+  std::string distal_joint;  // its hinge ("" when welded)
+  std::vector<PaddleDescription> paddles;
+  std::vector<double> start, goal;  // rad, one absolute angle per link
+  // Which generator writes this limb's scene for a generated body
+  // (sim/human_scene.hpp): "leg", "arm", or "" when only its own scene exists.
+  std::string generated;
+  // Whether the leg's passive joint moments (hip, knee, ankle:
+  // limb/leg_passive.hpp) apply: a two-link leg with its ankle hinged.
+  bool leg_passive = false;
+
+  int link_count() const { return static_cast<int>(links.size()); }
+  int paddle_count() const { return static_cast<int>(paddles.size()); }
+  // The index of the link named `name`, or -1.
+  int link_index(const std::string& link_name) const;
+  std::vector<std::string> link_names() const;
+  std::vector<std::string> joint_names() const;
+  // "thigh, shank and foot": for messages.
+  std::string link_list() const;
+};
+
+// Paddles' labels in messages and records, from the links they support:
+// the link's name, with its position among that link's paddles when it has
+// more than one ({thigh, shank, shank} gives thigh, shank, shank_2).
+std::vector<std::string> paddle_labels(const std::vector<std::string>& paddle_links);
+
+// A limb file, checked against its scene (every body, joint and geom it
+// names exists, the links nest in order). Throws yaml::ConfigError naming
+// the file, line, column and key of the first problem. Read once per path.
+std::shared_ptr<const LimbDescription> load_limb_file(const std::string& path);
+
+// The built-in limbs: every models_dir()/*.limb.yaml, by name.
+const LimbDescription& right_leg();  // the paper's
 const LimbDescription& right_arm();
-// Every limb limbmpc knows, the paper's first.
-const std::vector<const LimbDescription*>& all_limbs();
-// By name ("right_leg", "right_arm"); null if there is none of that name.
-const LimbDescription* find_limb(const std::string& name);
-// The names find_limb knows, for messages: "right_leg, right_arm".
+const std::vector<const LimbDescription*>& all_limbs();  // the paper's first, then by name
+// By name ("right_leg") or by limb file path (a name ending in .yaml);
+// null if there is no built-in limb of that name. A file's errors throw.
+const LimbDescription* find_limb(const std::string& name_or_path);
+// The names find_limb knows, for messages: "right_arm, right_leg, ...".
 std::string limb_names();
 
 }  // namespace limbmpc::sim

@@ -11,9 +11,9 @@ PassiveJoints::PassiveJoints(const Scene& scene, std::shared_ptr<const limb::Leg
   // The leg's model acts at its three hinges (hip, knee, ankle); with no
   // model there is nothing to find.
   if (!model_) return;
-  if (ids.distal_joint < 0)
+  if (ids.distal_joint < 0 || ids.link_count() != 2)
     throw std::invalid_argument("passive joint moments are a model of the leg's hip, knee and ankle; the " +
-                                ids.limb->name + " has no distal hinge for them");
+                                ids.limb->name + " is not a two-link limb with a distal hinge");
   const int joints[3] = {ids.joints[0], ids.joints[1], ids.distal_joint};
   for (int k = 0; k < 3; ++k) {
     qpos_[k] = m->jnt_qposadr[joints[k]];

@@ -1,5 +1,6 @@
 #include "sim/scene.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -42,10 +43,7 @@ std::string models_dir() {
 
 std::string default_scene_path() { return (std::filesystem::path(models_dir()) / "supine_human.xml").string(); }
 
-std::string default_scene_path(const LimbDescription& limb) {
-  if (&limb == &right_leg() || limb.name == right_leg().name) return default_scene_path();
-  return (std::filesystem::path(models_dir()) / "supine_human_arm.xml").string();
-}
+std::string default_scene_path(const LimbDescription& limb) { return limb.scene; }
 
 namespace {
 
@@ -114,24 +112,31 @@ Scene Scene::from_model(mjModel* raw, const std::string& path, const LimbDescrip
   ids.limb = &limb;
   ids.base = require_id(m, mjOBJ_BODY, limb.base_body, path);
   ids.root_qpos = m->jnt_qposadr[require_id(m, mjOBJ_JOINT, limb.root_joint, path)];
-  for (int k = 0; k < 2; ++k) {
-    ids.links[k] = require_id(m, mjOBJ_BODY, limb.link_bodies[k], path);
-    ids.joints[k] = require_id(m, mjOBJ_JOINT, limb.joints[k], path);
-    ids.joint_qpos[k] = m->jnt_qposadr[ids.joints[k]];
+  const int n_links = limb.link_count();
+  for (int k = 0; k < n_links; ++k) {
+    const LinkDescription& l = limb.links[k];
+    ids.links.push_back(require_id(m, mjOBJ_BODY, l.body, path));
+    ids.joints.push_back(require_id(m, mjOBJ_JOINT, l.joint, path));
+    ids.joint_qpos.push_back(m->jnt_qposadr[ids.joints[k]]);
     if (m->jnt_type[ids.joints[k]] != mjJNT_HINGE)
-      throw std::runtime_error(path + ": joint '" + limb.joints[k] + "' of the " + limb.name + " is not a hinge");
+      throw std::runtime_error(path + ": joint '" + l.joint + "' of the " + limb.name + " is not a hinge");
+    if (k > 0 && m->body_parentid[ids.links[k]] != ids.links[k - 1])
+      throw std::runtime_error(path + ": the " + limb.name + "'s body '" + l.body + "' is not a child of '" +
+                               limb.links[k - 1].body + "'");
   }
-  ids.distal = require_id(m, mjOBJ_BODY, limb.distal_body, path);
+  if (!limb.distal_body.empty()) {
+    ids.distal = require_id(m, mjOBJ_BODY, limb.distal_body, path);
+    if (m->body_parentid[ids.distal] != ids.links.back())
+      throw std::runtime_error(path + ": the " + limb.name + "'s distal body '" + limb.distal_body +
+                               "' is not a child of '" + limb.links.back().body + "'");
+  }
   if (!limb.distal_joint.empty()) {
     ids.distal_joint = require_id(m, mjOBJ_JOINT, limb.distal_joint, path);
     ids.distal_qpos = m->jnt_qposadr[ids.distal_joint];
   }
-  if (m->body_parentid[ids.links[1]] != ids.links[0] || m->body_parentid[ids.distal] != ids.links[1])
-    throw std::runtime_error(path + ": the " + limb.name + "'s bodies must nest " + limb.link_bodies[0] + " > " +
-                             limb.link_bodies[1] + " > " + limb.distal_body);
-  for (int i = 0; i < 2; ++i) {
-    PaddleIds& p = ids.paddles[i];
-    const std::string& n = limb.paddles[i];
+  for (const PaddleDescription& pd : limb.paddles) {
+    PaddleIds p;
+    const std::string& n = pd.body;
     p.body = require_id(m, mjOBJ_BODY, n, path);
     p.geom = require_id(m, mjOBJ_GEOM, n, path);
     p.joint_x = require_id(m, mjOBJ_JOINT, n + "_x", path);
@@ -146,12 +151,14 @@ Scene Scene::from_model(mjModel* raw, const std::string& path, const LimbDescrip
     p.mass = m->body_subtreemass[p.body];
     p.half_thickness = m->geom_size[3 * p.geom + 2];
     for (int k = 0; k < 3; ++k) p.origin[k] = m->body_pos[3 * p.body + k];
+    ids.paddles.push_back(p);
   }
   ids.is_limb_geom.assign(m->ngeom, 0);
   ids.is_platform_geom.assign(m->ngeom, 0);
   for (int g = 0; g < m->ngeom; ++g) {
     const int body = m->geom_bodyid[g];
-    const bool on_limb = body == ids.links[0] || body == ids.links[1] || body == ids.distal;
+    const bool on_limb =
+        body == ids.distal || std::find(ids.links.begin(), ids.links.end(), body) != ids.links.end();
     if (on_limb) ids.limb_visual_geoms.push_back(g);
     // Visual-only geoms (contype = conaffinity = 0) never appear in a contact.
     if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
@@ -166,8 +173,7 @@ Scene Scene::from_model(mjModel* raw, const std::string& path, const LimbDescrip
     }
   }
   if (ids.limb_geoms.empty())
-    throw std::runtime_error(path + ": the " + limb.name + " (" + limb.link_bodies[0] + ", " + limb.link_bodies[1] +
-                             ", " + limb.distal_body + ") has no geom that collides");
+    throw std::runtime_error(path + ": the " + limb.name + " (" + limb.link_list() + ") has no geom that collides");
   if (ids.platform_geoms.empty())
     throw std::runtime_error(path + ": the scene has no colliding geom named platform*");
   return s;

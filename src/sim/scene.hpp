@@ -5,7 +5,6 @@
 
 #include <mujoco/mujoco.h>
 
-#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,18 +27,20 @@ struct SceneIds {
   const LimbDescription* limb = nullptr;          // the names these ids were found by
   int base = -1;                                  // the free trunk body (pelvis)
   int root_qpos = -1;                             // its free joint
-  std::array<int, 2> links{-1, -1};               // link bodies, proximal first
-  std::array<int, 2> joints{-1, -1};              // the hinge turning each link
-  std::array<int, 2> joint_qpos{-1, -1};
-  int distal = -1;                                // body carried by the last link (foot, hand)
+  std::vector<int> links;                         // link bodies, proximal first
+  std::vector<int> joints;                        // the hinge turning each link
+  std::vector<int> joint_qpos;
+  int distal = -1;                                // body carried by the last link (foot, hand); -1: none
   int distal_joint = -1, distal_qpos = -1;        // its hinge, or -1 when welded
-  std::array<PaddleIds, 2> paddles;               // one per link, in link order
+  std::vector<PaddleIds> paddles;                 // the limb's, in its order
   // Geoms that take part in collisions (contype or conaffinity set): those
   // of the limb's links and distal body, and those named platform*.
   std::vector<int> limb_geoms;
   std::vector<int> platform_geoms;
   std::vector<char> is_limb_geom, is_platform_geom;  // per geom
   std::vector<int> limb_visual_geoms;             // every geom of the limb's bodies (rendering)
+  int link_count() const { return static_cast<int>(links.size()); }
+  int paddle_count() const { return static_cast<int>(paddles.size()); }
 };
 
 struct ModelDeleter {

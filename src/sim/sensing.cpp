@@ -1,6 +1,8 @@
 #include "sim/sensing.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace limbmpc::sim {
 
@@ -9,28 +11,53 @@ double link_angle(const mjData* d, int body) {
   return std::atan2(r[6], r[0]);
 }
 
-Sensor::Sensor(const Scene& scene) : ids_(scene.ids()) {}
+namespace {
+std::vector<int> described_links(const Scene& scene) {
+  std::vector<int> out;
+  for (const auto& p : scene.ids().limb->paddles) out.push_back(scene.ids().limb->link_index(p.link));
+  return out;
+}
+}  // namespace
+
+Sensor::Sensor(const Scene& scene) : Sensor(scene, described_links(scene)) {}
+
+Sensor::Sensor(const Scene& scene, std::vector<int> paddle_links)
+    : ids_(scene.ids()),
+      paddle_links_(std::move(paddle_links)),
+      reference_along_(paddle_links_.size(), 0.0),
+      reference_contact_(paddle_links_.size(), 0.0) {
+  if (static_cast<int>(paddle_links_.size()) != ids_.paddle_count())
+    throw std::invalid_argument("the sensor needs a link for each of the scene's " +
+                                std::to_string(ids_.paddle_count()) + " paddles");
+  for (const int k : paddle_links_)
+    if (k < 0 || k >= ids_.link_count()) throw std::invalid_argument("a paddle's link index is out of range");
+}
 
 void Sensor::read(const mjModel* m, const mjData* d, Measurement& out) const {
-  out.q.resize(2);
-  out.q[0] = link_angle(d, ids_.links[0]);
-  out.q[1] = link_angle(d, ids_.links[1]);
+  const int links = ids_.link_count(), paddles = ids_.paddle_count();
+  out.q.resize(links);
+  for (int k = 0; k < links; ++k) out.q[k] = link_angle(d, ids_.links[k]);
   out.leg_touches_platform = false;
-  for (int i = 0; i < 2; ++i) {
+  out.paddles.resize(paddles);
+  for (int i = 0; i < paddles; ++i) {
     PaddleReading& p = out.paddles[i];
     const int body = ids_.paddles[i].body;  // its origin is the box centre
     p.position = limb::Vec2(d->xpos[3 * body], d->xpos[3 * body + 2]);
     p.force.setZero();
     p.contacts = 0;
   }
-  std::array<limb::Vec2, 2> weighted{limb::Vec2::Zero(), limb::Vec2::Zero()};
-  std::array<double, 2> weight{0.0, 0.0};
+  std::array<limb::Vec2, limb::kMaxContacts> weighted;
+  std::array<double, limb::kMaxContacts> weight;
+  for (int i = 0; i < paddles; ++i) {
+    weighted[i].setZero();
+    weight[i] = 0.0;
+  }
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     const bool leg1 = ids_.is_limb_geom[con.geom1], leg2 = ids_.is_limb_geom[con.geom2];
     if ((leg1 && ids_.is_platform_geom[con.geom2]) || (leg2 && ids_.is_platform_geom[con.geom1]))
       out.leg_touches_platform = true;
-    for (int i = 0; i < 2; ++i) {
+    for (int i = 0; i < paddles; ++i) {
       const int paddle = ids_.paddles[i].geom;
       if (!((con.geom1 == paddle && leg2) || (con.geom2 == paddle && leg1))) continue;
       mjtNum local[6];
@@ -49,13 +76,13 @@ void Sensor::read(const mjModel* m, const mjData* d, Measurement& out) const {
       weight[i] += w;
     }
   }
-  const std::array<int, 2>& links = ids_.links;
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < paddles; ++i) {
     PaddleReading& p = out.paddles[i];
     if (p.contacts > 0) p.contact_point = weighted[i] / weight[i];
     // Positions along the link from its proximal joint (the body origin).
-    const limb::Vec2 joint(d->xpos[3 * links[i]], d->xpos[3 * links[i] + 2]);
-    const limb::Vec2 axis(std::cos(out.q[i]), std::sin(out.q[i]));
+    const int link = paddle_links_[i], body = ids_.links[link];
+    const limb::Vec2 joint(d->xpos[3 * body], d->xpos[3 * body + 2]);
+    const limb::Vec2 axis(std::cos(out.q[link]), std::sin(out.q[link]));
     p.along_link = (p.position - joint).dot(axis);
     p.slip = std::abs(p.along_link - reference_along_[i]);
     if (p.contacts > 0) p.contact_along_link = (p.contact_point - joint).dot(axis);
@@ -68,13 +95,13 @@ void Sensor::read(const mjModel* m, const mjData* d, Measurement& out) const {
 }
 
 void Sensor::set_reference(const mjModel* m, const mjData* d) {
-  reference_along_ = {0.0, 0.0};
-  reference_contact_ = {0.0, 0.0};
+  std::fill(reference_along_.begin(), reference_along_.end(), 0.0);
+  std::fill(reference_contact_.begin(), reference_contact_.end(), 0.0);
   const mjtNum* pelvis = d->xpos + 3 * ids_.base;
   for (int k = 0; k < 3; ++k) reference_pelvis_[k] = pelvis[k];
   Measurement now;
   read(m, d, now);
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < ids_.paddle_count(); ++i) {
     reference_along_[i] = now.paddles[i].along_link;
     reference_contact_[i] = now.paddles[i].contact_along_link;
   }

@@ -13,7 +13,9 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
+#include "common/static_vector.hpp"
 #include "limb/limb_types.hpp"
 #include "sim/scene.hpp"
 
@@ -22,7 +24,7 @@ namespace limbmpc::sim {
 struct PaddleReading {
   limb::Vec2 position;        // paddle centre, world x-z
   limb::Vec2 force;           // force the paddle applies to the leg, world x-z (N)
-  limb::Vec2 contact_point;   // force-weighted mean of its contacts with the leg
+  limb::Vec2 contact_point = limb::Vec2::Zero();  // force-weighted mean of its contacts with the limb (while it has any)
   int contacts = 0;           // MuJoCo contacts between this paddle and the leg
   // Paddle centre's distance along its link from the proximal joint, and
   // slip: how far that has moved since the reference (the paper: "the end
@@ -37,15 +39,21 @@ struct PaddleReading {
   double contact_shift = 0.0;  // m
 };
 
+// One reading per paddle, stored inline (no allocation when copied).
+using PaddleReadings = StaticVector<PaddleReading, limb::kMaxContacts>;
+
 struct Measurement {
-  limb::JointVector q;            // thigh and shank angles from horizontal (rad)
-  std::array<PaddleReading, 2> paddles;
+  limb::JointVector q;            // each link's angle from horizontal (rad), proximal first
+  PaddleReadings paddles;         // the limb's paddles, in order
   bool leg_touches_platform = false;
   double trunk_displacement = 0.0;  // pelvis distance from the reference, m
 };
 
 class Sensor {
  public:
+  // `paddle_links[i]`: the index of the link paddle i supports (by default
+  // the limb file's).
+  Sensor(const Scene& scene, std::vector<int> paddle_links);
   explicit Sensor(const Scene& scene);
   // Records the reference (pelvis position, contact positions along the links)
   // that slip and trunk displacement are measured from.
@@ -55,8 +63,9 @@ class Sensor {
 
  private:
   const SceneIds& ids_;
-  std::array<double, 2> reference_along_{};
-  std::array<double, 2> reference_contact_{};
+  std::vector<int> paddle_links_;
+  std::vector<double> reference_along_;
+  std::vector<double> reference_contact_;
   std::array<double, 3> reference_pelvis_{};
 };
 

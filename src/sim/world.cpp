@@ -1,6 +1,8 @@
 #include "sim/world.hpp"
 
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 #include "sim/mujoco_errors.hpp"
 
@@ -33,7 +35,9 @@ void construct_call(void* p) {
 }  // namespace
 
 World::World(const Scene& scene, const WorldConfig& config)
-    : scene_(scene), config_(config), controller_(scene, config.gains), passive_(scene, config.passive), sensor_(scene) {
+    : scene_(scene), config_(config), controller_(scene, config.gains),
+      passive_(scene, config.passive),
+      sensor_(scene, config.paddle_link) {
   Construction c{scene.model()};
   guarded_call(construct_call, &c);
   model_.reset(c.model);
@@ -53,14 +57,17 @@ void World::forward() {
   guarded_call(forward_call, &md);
 }
 
-void World::set_limb_pose(double q0, double q1) {
+void World::set_limb_pose(const limb::JointVector& q) {
   const SceneIds& ids = scene_.ids();
   mjModel* m = model_.get();
   mjData* d = data_.get();
+  if (q.size() != ids.link_count())
+    throw std::invalid_argument("the " + ids.limb->name + " has " + std::to_string(ids.link_count()) +
+                                " links; a pose of " + std::to_string(q.size()) + " angles was given");
   mj_resetData(m, d);
   fault_kind_ = -1;
-  d->qpos[ids.joint_qpos[0]] = q0;       // the base is level at rest
-  d->qpos[ids.joint_qpos[1]] = q1 - q0;  // the second hinge is relative
+  d->qpos[ids.joint_qpos[0]] = q[0];  // the base is level at rest
+  for (int k = 1; k < ids.link_count(); ++k) d->qpos[ids.joint_qpos[k]] = q[k] - q[k - 1];  // relative hinges
   for (const PaddleIds& p : ids.paddles) d->qpos[p.qpos_z] = -1.0;  // out of the way
   forward();
   if (ids.distal_joint < 0) return;  // a welded distal body (the hand)

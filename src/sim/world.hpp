@@ -9,10 +9,9 @@
 // acceleration) are checked after every step; the first one becomes fault().
 #pragma once
 
-#include <array>
-#include <string>
-
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "limb/leg_passive.hpp"
 #include "sim/impedance.hpp"
@@ -26,8 +25,14 @@ struct WorldConfig {
   double timestep = 0.001;  // s
   double gravity = 9.81;    // m/s^2
   int noslip_iterations = -1;  // MuJoCo's noslip passes; -1 keeps the scene file's
-  std::array<PaddleGains, 2> gains;
-  std::array<double, 2> paddle_distance = {0.2, 0.198};  // m along thigh / shank from hip / knee
+  // Per paddle of the scene's limb, in its order: gains, the link it
+  // supports (an index into the limb's links) and its distance along it
+  // from that link's joint (m).
+  std::vector<PaddleGains> gains;
+  std::vector<int> paddle_link;
+  std::vector<double> paddle_distance;
+  // The length of a last link without a distal body (the limb's scene_length).
+  double last_link_length = 0.0;
   // The human's passive joint moments at hip, knee and ankle; null: none
   // (the paper's ragdoll).
   std::shared_ptr<const limb::LegPassiveModel> passive;
@@ -37,11 +42,11 @@ class World {
  public:
   World(const Scene& scene, const WorldConfig& config);
 
-  // Puts the limb's links at absolute angles (q0, q1: thigh and shank, or
-  // upper arm and forearm) with the trunk at its rest pose, a hinged distal
-  // body (the foot) at the joint limit gravity takes it to and the paddles
-  // parked out of the way; runs mj_forward.
-  void set_limb_pose(double q0, double q1);
+  // Puts the limb's links at absolute angles q (one per link, proximal
+  // first) with the trunk at its rest pose, a hinged distal body (the foot)
+  // at the joint limit gravity takes it to and the paddles parked out of
+  // the way; runs mj_forward.
+  void set_limb_pose(const limb::JointVector& q);
 
   // One physics step. qfrc_applied is rebuilt every step: cleared, then each
   // force source adds its part (the impedance law, the passive joint
