@@ -63,7 +63,7 @@ double median(std::vector<double> v) {
 
 void setup(Case& c) {
   c.world = std::make_unique<sim::World>(*c.scene, sim::WorldConfig{});
-  c.world->set_limb_pose(c.pose.thigh, c.pose.shank);
+  c.world->set_limb_pose(limb::joint_vector(std::vector<double>{c.pose.thigh, c.pose.shank}));
   experiment::place_paddles(*c.world);
   for (int k = 0; k < 1000; ++k) c.world->step();
   c.bare = mj_makeData(c.world->model());

@@ -35,7 +35,7 @@ limbmpc_library(limbmpc_mpc
 limbmpc_library(limbmpc_sim
   SOURCES sim/mujoco_errors.cpp sim/scene.cpp sim/impedance.cpp sim/sensing.cpp sim/sensing_stage.cpp sim/world.cpp
           sim/clearance.cpp sim/human_scene.cpp sim/passive_joints.cpp sim/limb_description.cpp
-  DEPS limbmpc_limb mujoco::mujoco)
+  DEPS limbmpc_limb limbmpc_common mujoco::mujoco)
 target_compile_definitions(limbmpc_sim PRIVATE LIMBMPC_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 
 # Rendering apart (EGL off-screen, GLFW windows, libpng; ffmpeg as a child

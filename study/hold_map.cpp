@@ -107,7 +107,7 @@ Held make_held(const sim::Scene& scene, const experiment::Config& cfg, const lim
   Held h;
   h.world = std::make_unique<sim::World>(scene, experiment::world_config(cfg));
   sim::World& w = *h.world;
-  w.set_limb_pose(goal[0], goal[1]);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{goal[0], goal[1]}));
   h.placement = experiment::place_paddles(w);
   h.target_force = h.placement.predicted_force;
   if (o.forces == "edge") {
@@ -382,7 +382,7 @@ int main(int argc, char** argv) {
       limb::JointVector q(2);
       q << gq[0], gq[1];
       sim::World w(scene, experiment::world_config(cfg));
-      w.set_limb_pose(q[0], q[1]);
+      w.set_limb_pose(limb::joint_vector(std::vector<double>{q[0], q[1]}));
       const limb::LimbModel truth(experiment::simulated_leg(w)), ctrl(experiment::controller_limb(cfg));
       const limb::ContactVector f = operating_force(truth, ctrl, q, cfg.controller.mpc.limits.mu, o.forces);
       Eigen::VectorXd y(6);

@@ -127,10 +127,10 @@ Json summary_json(const TrialResult& trial, const TrialMeta& meta) {
   j["mean_slip_cm"] = json_number(m.mean_slip_cm);
   j["max_slip_cm"] = json_number(m.max_slip_cm);
   j["max_contact_shift_cm"] = json_number(m.max_contact_shift_cm);
-  for (std::size_t k = 0; k < trial.link_names.size(); ++k) {
-    j["r2_lift_" + trial.link_names[k]] = json_number(k < std::size_t(m.r2[0].size()) ? m.r2[0][k] : 0.0);
-    j["r2_lower_" + trial.link_names[k]] = json_number(k < std::size_t(m.r2[1].size()) ? m.r2[1][k] : 0.0);
-  }
+  for (int a = 0; a < 2; ++a)
+    for (std::size_t k = 0; k < trial.link_names.size(); ++k)
+      j[(a == 0 ? "r2_lift_" : "r2_lower_") + trial.link_names[k]] =
+          json_number(static_cast<Eigen::Index>(k) < m.r2[a].size() ? m.r2[a][static_cast<Eigen::Index>(k)] : 0.0);
   j["mean_r2"] = json_number(m.mean_r2);
   j["max_force"] = json_number(m.max_force);
   j["platform_contact"] = m.platform_contact;

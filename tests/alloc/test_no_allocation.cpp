@@ -65,7 +65,7 @@ TEST(NoAllocation, LinearisingTheLimb) { expect_linearising_allocates_nothing(li
 TEST(NoAllocation, TheOneKilohertzLoop) {
   const sim::Scene scene = sim::Scene::load(LIMBMPC_SOURCE_DIR "/models/supine_human.xml");
   sim::World world(scene, sim::WorldConfig{});
-  world.set_limb_pose(0.2, -0.1);
+  world.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   experiment::place_paddles(world);
   sim::Measurement reading;
   world.step(&reading);  // first reading sizes its vectors
@@ -78,7 +78,7 @@ TEST(NoAllocation, TheOneKilohertzLoop) {
 TEST(NoAllocation, TheSensingStageInTheOneKilohertzLoop) {
   const sim::Scene scene = sim::Scene::load(LIMBMPC_SOURCE_DIR "/models/supine_human.xml");
   sim::World world(scene, sim::WorldConfig{});
-  world.set_limb_pose(0.2, -0.1);
+  world.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   experiment::place_paddles(world);
   sim::SensingParams p;
   p.angle_noise = 0.01;
@@ -116,7 +116,7 @@ TEST(NoAllocation, TheOneKilohertzLoopWithPassiveMoments) {
   const sim::Scene scene = experiment::load_scene(config);
   sim::World world(scene, experiment::world_config(config));
   ASSERT_TRUE(world.passive().active());
-  world.set_limb_pose(0.2, -0.1);
+  world.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   experiment::place_paddles(world);
   sim::Measurement reading;
   world.step(&reading);
@@ -138,7 +138,7 @@ TEST(NoAllocation, TheOneKilohertzLoopOfTheArm) {
     const experiment::Config config = experiment::parse_config(text, "alloc.yaml");
     const sim::Scene scene = experiment::load_scene(config);
     sim::World world(scene, experiment::world_config(config));
-    world.set_limb_pose(0.6, 1.0);
+    world.set_limb_pose(limb::joint_vector(std::vector<double>{0.6, 1.0}));
     experiment::place_paddles(world);
     sim::Measurement reading;
     world.step(&reading);

@@ -25,8 +25,8 @@ PathRequest request(limb::JointVector start, limb::JointVector goal) {
 }
 
 // A disc of radius 0.1 in joint space, as if the platform stood there.
-ClearanceAt disc(double thigh, double shank) {
-  return {std::hypot(thigh - 0.6, shank - 0.2) - 0.1, "disc"};
+ClearanceAt disc(const limb::JointVector& p) {
+  return {std::hypot(p[0] - 0.6, p[1] - 0.2) - 0.1, "disc"};
 }
 
 TEST(PathPlanner, GoesAroundAnObstacleTheStraightLineHits) {
@@ -66,7 +66,7 @@ TEST(PathPlanner, TheWorldsLegShapesMakeLowShankGoalsUnreachable) {
   const ClearanceFunction world = clearance_of(probe);
   // The start pose clears the platform; a low thigh with the shank pointing
   // down puts the foot into it (Fig. 4's platform row).
-  EXPECT_GT(world(0.2, -0.1).distance, 0.02);
+  EXPECT_GT(world(q(0.2, -0.1)).distance, 0.02);
   const PathPlan low = plan_path(world, request(q(0.2, -0.1), q(0.157, -0.6)));
   EXPECT_FALSE(low.reachable);
   EXPECT_LT(low.goal_clearance, -0.1);
@@ -76,7 +76,7 @@ TEST(PathPlanner, TheWorldsLegShapesMakeLowShankGoalsUnreachable) {
   EXPECT_TRUE(goal1.straight_clear);
   // The probe's distance is MuJoCo's: the shank paddle side of the leg
   // rises with the thigh.
-  EXPECT_GT(world(0.4, 0.0).distance, world(0.2, 0.0).distance);
+  EXPECT_GT(world(q(0.4, 0.0)).distance, world(q(0.2, 0.0)).distance);
 }
 
 }  // namespace

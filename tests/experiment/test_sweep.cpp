@@ -121,13 +121,13 @@ TEST(Sweep, GoalGridKeepsOnlyGoalsThatDoNotHyperextend) {
   const Sweep s = expand_sweep_text("sweep: {goal_grid: {thigh: [0.157, 0.314], shank: [-0.4, 0.0, 0.3]}}\n", "g.yaml", {});
   // shank - thigh <= -0.01: (0.157: -0.4, 0.0), (0.314: -0.4, 0.0, 0.3).
   ASSERT_EQ(s.trials.size(), 5u);
-  for (const auto& t : s.trials) EXPECT_LE(t.goal_shank - t.goal_thigh, -0.01);
+  for (const auto& t : s.trials) EXPECT_LE(t.goal[1] - t.goal[0], -0.01);
   EXPECT_EQ(s.trials[0].group, s.trials[0].goal_name);  // group_by defaults to goal
   // The start pose (0.2, -0.1) is no movement: the grid leaves it out; a
   // goal list that names it is refused, as a config with that goal is.
   const Sweep around = expand_sweep_text("sweep: {goal_grid: {thigh: [0.2, 0.3], shank: [-0.1]}}\n", "g.yaml", {});
   ASSERT_EQ(around.trials.size(), 1u);
-  EXPECT_EQ(around.trials[0].goal_thigh, 0.3);
+  EXPECT_EQ(around.trials[0].goal[0], 0.3);
   EXPECT_THROW(expand_sweep_text("sweep: {goals: [[0.2, -0.1]]}\n", "g.yaml", {}), yaml::ConfigError);
   // Each trial is judged from its own start: a lowering study whose base
   // starts at the default goal is fine, and an option's start moves which

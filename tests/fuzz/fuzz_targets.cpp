@@ -160,7 +160,7 @@ void sweep_target(std::string_view input) {
     const experiment::TrialSpec& t = s.trials[i];
     if (t.config_text != experiment::dump_config(t.config) || t.hash != experiment::hash_text(experiment::config_identity(t.config)))
       throw Violation("trial " + t.id + ": config_text or hash is not that of its config");
-    if (t.config.protocol.goal != std::vector<double>{t.goal_thigh, t.goal_shank})
+    if (t.config.protocol.goal != t.goal)
       throw Violation("trial " + t.id + " runs to another goal than it is named and tabled for");
     check_accepted(t.config, "trial " + t.id);
   }

@@ -133,7 +133,7 @@ TEST(ArmScene, TheTrunkRestsOnFiveSupportsAndTheArmOnThePaddlesAlone) {
   scenes.push_back(generated_arm(limb::Sex::male, 2.0, 140.0));
   for (const Scene& scene : scenes) {
     World w(scene, WorldConfig{});
-    w.set_limb_pose(0.15, 0.35);
+    w.set_limb_pose(limb::joint_vector(std::vector<double>{0.15, 0.35}));
     const mjModel* m = w.model();
     const mjData* d = w.data();
     int supports = 0;
@@ -176,7 +176,7 @@ TEST(ArmModel, TheControllersArmIsTheSimulatedArm) {
     const experiment::Config config = experiment::parse_config(std::string("limb: right_arm\nhuman: ") + human + "\n", "arm.yaml");
     const Scene scene = experiment::load_scene(config);
     World w(scene, experiment::world_config(config));
-    w.set_limb_pose(0.4, 0.8);
+    w.set_limb_pose(limb::joint_vector(std::vector<double>{0.4, 0.8}));
     const limb::LimbParams world = experiment::simulated_leg(w);
     const std::vector<limb::LinkParams> nominal = experiment::nominal_arm(config.human);
     ASSERT_EQ(world.links.size(), 2u);
@@ -196,8 +196,7 @@ TEST(ArmHold, ThePaddlesHoldTheArmWhereThePlacementPutsIt) {
   const experiment::Config config = experiment::parse_config("limb: right_arm\n", "arm.yaml");
   const Scene scene = experiment::load_scene(config);
   experiment::HoldOptions o;
-  o.thigh = 0.6;
-  o.shank = 1.0;
+  o.q = {0.6, 1.0};
   o.seconds = 10.0;
   const experiment::HoldResult r = experiment::hold_pose(scene, config, o);
   EXPECT_TRUE(r.fault.empty()) << r.fault;

@@ -130,7 +130,7 @@ TEST(HumanScene, TheBodyRestsOnItsFiveSupportsAndThePaddlesAlone) {
                                           std::tuple{limb::Sex::male, 1.64, 64.8}}) {
     const Scene scene = generated(sex, stature, mass);
     World w(scene, WorldConfig{});
-    w.set_limb_pose(0.2, -0.1);
+    w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
     const mjModel* m = w.model();
     const mjData* d = w.data();
     // Every support touches the platform (z = 0) at its lowest point.
@@ -161,7 +161,7 @@ TEST(PassiveJoints, MujocoAppliesTheModelsTorquesWhichAreMinusTheControllersH) {
   WorldConfig config;
   config.passive = std::make_shared<limb::RienerEdrichPassive>(1.5);
   World w(scene, config);
-  w.set_limb_pose(0.628, 0.385);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.628, 0.385}));
   experiment::place_paddles(w);
   const SceneIds& ids = scene.ids();
   const mjModel* m = w.model();
@@ -194,7 +194,7 @@ TEST(PassiveJoints, MujocoAppliesTheModelsTorquesWhichAreMinusTheControllersH) {
 
 TEST(PassiveJoints, NoneAppliesNothing) {
   World w(ragdoll(), WorldConfig{});
-  w.set_limb_pose(0.2, -0.1);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   experiment::place_paddles(w);
   for (int k = 0; k < 10; ++k) w.step();
   const SceneIds& ids = ragdoll().ids();

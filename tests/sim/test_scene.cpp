@@ -101,7 +101,7 @@ TEST(Scene, AnalyticCollisionPairsSaveTheLegsOwnShapeAndNoVisualGeomCollides) {
 
 TEST(Scene, AtRestOnlyTheSupportsAndThePaddlesTouch) {
   World w(current(), WorldConfig{});
-  w.set_limb_pose(0.2, -0.1);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   experiment::place_paddles(w);
   for (int k = 0; k < 2000; ++k) w.step();
   const mjModel* m = w.model();
@@ -140,7 +140,7 @@ double friction_ratio(const World& w, int paddle) {
 // largest tangential-to-normal force ratio before it does.
 double sliding_ratio(const Scene& scene, int paddle, double direction) {
   World w(scene, WorldConfig{});
-  w.set_limb_pose(0.2, -0.1);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   experiment::place_paddles(w);
   for (int k = 0; k < 1000; ++k) w.step();
   w.reset_reference();

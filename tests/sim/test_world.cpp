@@ -63,9 +63,9 @@ bool touches_platform(World& w) {
 
 TEST(Scene, PlatformClearsTheStartPoseAndStopsALowShank) {
   World w(scene(), WorldConfig{});
-  w.set_limb_pose(0.2, -0.1);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   EXPECT_FALSE(touches_platform(w));
-  w.set_limb_pose(0.157, -0.44);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.157, -0.44}));
   EXPECT_TRUE(touches_platform(w));
 }
 
@@ -88,7 +88,7 @@ Hold hold(World& w, double seconds, const limb::JointVector& pose) {
 
 TEST(World, StaticHoldAtTheStartPoseMatchesTheQuasistaticModel) {
   World w(scene(), WorldConfig{});
-  w.set_limb_pose(0.2, -0.1);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   const Placement placed = place_paddles(w);
   limb::JointVector start(2);
   start << 0.2, -0.1;
@@ -135,7 +135,7 @@ TEST(World, StaticHoldAtTheStartPoseMatchesTheQuasistaticModel) {
 
 TEST(World, TrunkStaysPutForAMinuteWithTheLegLifted) {
   World w(scene(), WorldConfig{});
-  w.set_limb_pose(0.628, 0.385);  // the paper's Goal 1
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.628, 0.385}));  // the paper's Goal 1
   place_paddles(w);
   limb::JointVector pose(2);
   pose << 0.628, 0.385;
@@ -156,7 +156,7 @@ TEST(World, FreePaddleFollowsTheMassSpringDamperItShouldBe) {
   WorldConfig config;
   const double k = 1000.0, d = 600.0;
   World w(scene(), config);
-  w.set_limb_pose(0.2, -0.1);  // parks the paddles 1 m down, clear of everything
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));  // parks the paddles 1 m down, clear of everything
   w.reset_reference();
   const limb::Vec2 start = w.controller().paddle_position(w.data(), 1);
   const double step = 0.01;
@@ -181,7 +181,7 @@ TEST(World, FreePaddleFollowsTheMassSpringDamperItShouldBe) {
 TEST(World, SameStateSameTrajectory) {
   World a(scene(), WorldConfig{}), b(scene(), WorldConfig{});
   for (World* w : {&a, &b}) {
-    w->set_limb_pose(0.3, 0.0);
+    w->set_limb_pose(limb::joint_vector(std::vector<double>{0.3, 0.0}));
     place_paddles(*w);
   }
   for (int k = 0; k < 3000; ++k) {
@@ -207,7 +207,7 @@ TEST(World, StiffnessAndDampingComeFromCode) {
 // applied forces of that step and the solver's warm start) gives it exactly.
 TEST(World, ForceReadAtAStepEqualsMjForwardOnACopyOfThatState) {
   World w(scene(), WorldConfig{});
-  w.set_limb_pose(0.2, -0.1);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   place_paddles(w);
   // Drop the equilibria 3 cm: the leg falls onto the sinking paddles and
   // contacts come and go.
@@ -268,7 +268,7 @@ std::string scene_with_size(const std::string& size_element, const std::string& 
 
 TEST(World, ImpedanceLawAddsToTheAppliedForcesOfOtherSources) {
   World w(scene(), WorldConfig{});
-  w.set_limb_pose(0.2, -0.1);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   mjData* d = w.data();
   const PaddleIds& p = scene().ids().paddles[0];
   mju_zero(d->qfrc_applied, w.model()->nv);
@@ -287,7 +287,7 @@ TEST(World, AMujocoErrorIsAnExceptionNotAnExit) {
   const Scene tiny = Scene::load(scene_with_size("<size njmax=\"500\" nconmax=\"200\" nstack=\"1000\"/>", "limbmpc_tiny_stack"));
   try {
     World w(tiny, WorldConfig{});
-    w.set_limb_pose(0.2, -0.1);
+    w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
     place_paddles(w);
     for (int k = 0; k < 100; ++k) w.step();
     FAIL() << "expected a MujocoError";
@@ -296,7 +296,7 @@ TEST(World, AMujocoErrorIsAnExceptionNotAnExit) {
   }
   // The thread goes on using MuJoCo normally afterwards.
   World ok(scene(), WorldConfig{});
-  ok.set_limb_pose(0.2, -0.1);
+  ok.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   ok.step();
   EXPECT_FALSE(ok.faulted());
 }
@@ -304,7 +304,7 @@ TEST(World, AMujocoErrorIsAnExceptionNotAnExit) {
 TEST(World, AFullConstraintBufferIsAFault) {
   const Scene small = Scene::load(scene_with_size("<size njmax=\"4\" nconmax=\"200\"/>", "limbmpc_small_njmax"));
   World w(small, WorldConfig{});
-  w.set_limb_pose(0.2, -0.1);
+  w.set_limb_pose(limb::joint_vector(std::vector<double>{0.2, -0.1}));
   place_paddles(w);
   for (int k = 0; k < 10 && !w.faulted(); ++k) w.step();
   ASSERT_TRUE(w.faulted());
