@@ -40,6 +40,6 @@ sweep:
         - {name: no_normal_band, set: {controller.type: paper_mpc_no_normal_band}}
         - {name: no_step_limit, set: {controller.type: paper_mpc_no_step_limit}}
         - {name: kinematic, set: {controller.type: kinematic}}
-        - {name: velocity, set: {controller.type: velocity_mpc, controller.velocity_gain: 3}}
-        - {name: tracking, set: {controller.type: tracking_mpc, controller.velocity_gain: 3}}
+        - {name: velocity, set: {controller.type: velocity_mpc, controller.velocity_mpc.velocity_gain: 9}}
+        - {name: tracking, set: {controller.type: tracking_mpc, controller.tracking_mpc.velocity_gain: 9}}
   group_by: controller

@@ -1,7 +1,8 @@
 # The paper's settings plus what helps, from the goal-map study (README,
 # "Beyond the paper: the goal map"):
 # - tracking_mpc: the paper's QP asked to cancel the leg's motion away from
-#   its target (velocity_gain 3). Near a straight knee the leg is statically
+#   its target (velocity_gain 9 per s: 3 per step at 3 Hz). Near a straight
+#   knee the leg is statically
 #   unstable on 1000 N/m paddles, and the paper's MPC, which only ever adds
 #   increments to x_eq, is a pure integrator: it cannot hold there. The
 #   damping term adds the proportional action it lacks; following the
@@ -14,7 +15,7 @@
 # Use as it is, with --set 'protocol.goal=[a,b]', or as a sweep's base.
 controller:
   type: tracking_mpc
-  velocity_gain: 3
+  tracking_mpc: {velocity_gain: 9}   # 1/s
 protocol:
   path: planned
   skip_unreachable: true

@@ -17,5 +17,5 @@ sweep:
       options:
         - {name: paper}
         - name: beyond
-          set: {controller.type: tracking_mpc, controller.velocity_gain: 3, protocol.path: planned}
+          set: {controller.type: tracking_mpc, controller.tracking_mpc.velocity_gain: 9, protocol.path: planned}
   group_by: controller

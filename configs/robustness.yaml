@@ -14,7 +14,7 @@ sweep:
     - name: controller
       options:
         - {name: paper}
-        - {name: tracking, set: {controller.type: tracking_mpc, controller.velocity_gain: 3}}
+        - {name: tracking, set: {controller.type: tracking_mpc, controller.tracking_mpc.velocity_gain: 9}}
     - name: sensing
       options:
         - {name: exact}

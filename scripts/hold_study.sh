@@ -42,9 +42,10 @@ if [ "$what" = ablations ] || [ "$what" = all ]; then
   done
 fi
 if [ "$what" = gains ] || [ "$what" = all ]; then
+  # k per step at 3 Hz: the option is per second, 3 k.
   for k in 1 2 4 5; do
     for g in "${near[@]}" "${others[@]}"; do
-      trial "velocity_mpc_k$k" "$g" --set controller.type=velocity_mpc --set controller.velocity_gain=$k
+      trial "velocity_mpc_k$k" "$g" --set controller.type=velocity_mpc --set controller.velocity_mpc.velocity_gain=$((3 * k))
     done
   done
 fi

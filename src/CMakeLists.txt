@@ -7,7 +7,7 @@ function(limbmpc_library name)
 endfunction()
 
 limbmpc_library(limbmpc_common
-  SOURCES common/yaml_reader.cpp common/json.cpp common/number_format.cpp common/atomic_file.cpp
+  SOURCES common/yaml_reader.cpp common/json.cpp common/number_format.cpp common/atomic_file.cpp common/schema.cpp
           common/file_lock.cpp
   DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 add_dependencies(limbmpc_common limbmpc_version)
@@ -30,7 +30,7 @@ file(GLOB LIMBMPC_MPC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpc/
 list(SORT LIMBMPC_MPC_SOURCES)
 limbmpc_library(limbmpc_mpc
   SOURCES ${LIMBMPC_MPC_SOURCES}
-  DEPS limbmpc_limb limbmpc_qp)
+  DEPS limbmpc_limb limbmpc_qp limbmpc_common)
 
 limbmpc_library(limbmpc_sim
   SOURCES sim/mujoco_errors.cpp sim/scene.cpp sim/impedance.cpp sim/sensing.cpp sim/sensing_stage.cpp sim/world.cpp

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "common/number_format.hpp"
+#include "common/schema.hpp"
 #include "common/yaml_reader.hpp"
 #include "mpc/limb_controller.hpp"
 #include "experiment/config_dump.hpp"
@@ -20,6 +21,9 @@ namespace {
 
 using yaml::Range;
 using yaml::Reader;
+
+// See read_controller.
+constexpr double kLegacyVelocityGain = 3.0;
 
 void read_leg(Reader r, LegConfig& leg, const HumanConfig& human, const std::string& limb) {
   r.read("gravity", leg.gravity, Range::non_negative());
@@ -222,8 +226,48 @@ void read_controller(Reader r, ControllerConfig& c, const sim::LimbDescription& 
   c.mpc.backend = qp::parse_backend(backend);
   r.read("soft_mode", c.mpc.soft_mode);
   r.read("geometric_stiffness", c.mpc.geometric_stiffness);
-  r.read("velocity_gain", c.mpc.velocity_gain, Range::non_negative());
+  // The key velocity_mpc's gain had before controllers had options of their
+  // own: every resolved config still carries it at 3 (config_dump.cpp), so
+  // that the ids of results from before stay as they were; it means nothing.
+  if (r.has("velocity_gain")) {
+    double legacy = kLegacyVelocityGain;
+    r.read("velocity_gain", legacy);
+    if (legacy != kLegacyVelocityGain)
+      r.fail("velocity_gain", "is velocity_mpc's and tracking_mpc's own option now, in 1/s: write controller." +
+                                  std::string(c.type == "tracking_mpc" ? "tracking_mpc" : "velocity_mpc") +
+                                  ".velocity_gain (the former 3 per step at 3 Hz is 9); this key is read only as "
+                                  "the fixed line 'velocity_gain: 3' of resolved configs");
+  } else {
+    r.raw("velocity_gain");
+  }
   r.read("infeasible_streak", c.infeasible_streak, 1, 1000000);
+  r.read_choice("settle", c.settle, mpc::controller_names());
+  // Each controller's options, in the section named after it; a section of
+  // a controller the config does not use is refused (its options would
+  // change nothing, and a reader of the file would think they did).
+  const std::vector<std::string> names = mpc::controller_names();
+  c.options.clear();
+  for (const std::string& name : names) {
+    if (name != c.type && name != c.settle) {
+      if (r.has(name))
+        for (const auto& kv : r.node())
+          if (kv.first.Scalar() == name)
+            r.fail_node(kv.first, name,
+                        "options of controller " + name + ", which this config does not use (controller.type is " +
+                            c.type + ", controller.settle " + c.settle + ")");
+      r.raw(name);
+      continue;
+    }
+    Reader section = r.map(name);
+    mpc::ControllerOptions values(mpc::controller_options(name));
+    for (const schema::Key& key : mpc::controller_options(name)) {
+      schema::Value v = values.at(key.name);
+      schema::read(section, key, v);
+      values.set(key.name, v);
+    }
+    section.done();
+    c.options[name] = values;
+  }
   r.done();
 }
 
@@ -368,6 +412,11 @@ limb::LimbParams limb_from(const Config& config, double mass_scale, double lengt
 }
 
 }  // namespace
+
+mpc::ControllerOptions ControllerConfig::options_of(const std::string& name) const {
+  const auto it = options.find(name);
+  return mpc::resolve_options(name, it == options.end() ? mpc::ControllerOptions{} : it->second);
+}
 
 double allowed_time(const ProtocolConfig& p) {
   return std::max(std::abs(p.goal[0] - p.start[0]), std::abs(p.goal[1] - p.start[1])) / p.speed;

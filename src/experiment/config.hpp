@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "limb/leg_passive.hpp"
 #include "limb/limb_params.hpp"
 #include "mpc/controller.hpp"
+#include "mpc/limb_controller.hpp"
 #include "mpc/trajectory.hpp"
 #include "sim/limb_description.hpp"
 #include "sim/sensing_stage.hpp"
@@ -59,13 +61,24 @@ struct SceneConfig {
   int noslip_iterations = -1;          // MuJoCo's noslip passes; -1: as the scene file says
 };
 
-// The MPC (Fig. 2 and Sec. IV-A): weights, limits, rate and QP backend.
+// The MPC (Fig. 2 and Sec. IV-A): weights, limits, rate and QP backend,
+// shared by the controllers built on its QP; and each controller's own options.
 struct ControllerConfig {
   std::string type = "paper_mpc";  // a name in the controller registry (mpc/limb_controller.hpp)
   double rate_hz = 3.0;
   mpc::MpcParams mpc;
   // This many soft-mode steps in a row end the trial ("hard-infeasible QP streak").
   int infeasible_streak = 45;
+  // The controller that brings a leg that settled away from the start pose
+  // there, with the true leg's model (the authors used their MPC).
+  std::string settle = "paper_mpc";
+  // Options by controller name, from the section named after it
+  // (controller.velocity_mpc.velocity_gain). A config that was read holds
+  // those of `type` and `settle`, every declared option filled in; only
+  // theirs enter a trial's identity (dump_config).
+  std::map<std::string, mpc::ControllerOptions> options;
+  // The options of `name`, defaults for those not held.
+  mpc::ControllerOptions options_of(const std::string& name) const;
 };
 
 // The trial protocol (Sec. IV-B, IV-D, and the authors' main loop).

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/number_format.hpp"
+#include "common/schema.hpp"
 #include "experiment/scene_source.hpp"
 
 namespace limbmpc::experiment {
@@ -80,9 +81,29 @@ std::string dump(const Config& c, bool derived) {
     << "  solver: " << qp::to_string(m.backend) << "\n"
     << "  soft_mode: " << (m.soft_mode ? "true" : "false") << "\n"
     << "  geometric_stiffness: " << (m.geometric_stiffness ? "true" : "false") << "\n";
-  // Written only when set, so that configs (and their hashes) from before
-  // the key existed stay as they were.
-  s << "  velocity_gain: " << n(m.velocity_gain) << "\n";
+  // A fixed line: velocity_mpc's gain was this shared key (3 per step)
+  // before controllers had options of their own, and every resolved config
+  // carried it; kept so that their text, hashes and trial ids stay as they
+  // were. It holds no option (config.cpp reads only this value).
+  s << "  velocity_gain: 3\n";
+  // The settling controller, and the options of the controllers in use (no
+  // other controller's), are written where they differ from their defaults,
+  // so that the configs (and hashes) from before they existed stay as they
+  // were. An option's default is part of its controller, as its code is.
+  if (c.controller.settle != ControllerConfig{}.settle) s << "  settle: " << quote(c.controller.settle) << "\n";
+  std::vector<std::string> used = {c.controller.type};
+  if (c.controller.settle != c.controller.type) used.push_back(c.controller.settle);
+  for (const std::string& name : used) {
+    const mpc::ControllerOptions values = c.controller.options_of(name);
+    const mpc::ControllerOptions defaults = mpc::resolve_options(name, {});
+    std::string lines;
+    for (const schema::Key& key : mpc::controller_options(name)) {
+      if (values.at(key.name) == defaults.at(key.name)) continue;
+      const std::string text = schema::yaml_text(values.at(key.name));
+      lines += "    " + key.name + ": " + (key.type == schema::Type::text ? quote(text) : text) + "\n";
+    }
+    if (!lines.empty()) s << "  " << name << ":\n" << lines;
+  }
   s << "  infeasible_streak: " << c.controller.infeasible_streak << "\n";
   const SensingConfig& sn = c.sensing;
   auto list = [](const auto& v) {

@@ -38,14 +38,9 @@ double max_or_nan(double a, double b) { return std::isnan(a) || std::isnan(b) ? 
 
 void compute_metrics(const Config& config, TrialResult& trial) {
   TrialMetrics& m = trial.metrics;
-  // The controller's iteration count, if it reports one (the QP's).
+  // The controllers' solver iterations (the QP's; 0 for one without a solver).
   m.qp_iterations = 0;
-  for (std::size_t d = 0; d < trial.diagnostic_names.size(); ++d) {
-    if (trial.diagnostic_names[d] != "iterations") continue;
-    for (const StepRecord& s : trial.steps)
-      if (d < s.diagnostics.size())
-        if (const auto* n = std::get_if<long long>(&s.diagnostics[d])) m.qp_iterations += *n;
-  }
+  for (const StepRecord& s : trial.steps) m.qp_iterations += s.solver_iterations;
   double slip_max[2] = {0, 0};
   std::vector<double> t[2], y[2][2];
   double sq_q = 0, sq_dq = 0, sq_f = 0, sq_df = 0;

@@ -126,8 +126,9 @@ class TrialRunner {
     if (m.settle_error > config_.protocol.trajectory.q_thresh_goal) {
       // The authors moved the leg to the start pose with the controller and
       // the true leg's parameters; so do we, from where it settled.
-      const std::unique_ptr<mpc::LimbController> settler =
-          mpc::make_paper_mpc(mpc::ControllerContext{placement.true_leg, config_.controller.mpc});
+      const std::unique_ptr<mpc::LimbController> settler = mpc::make_controller(
+          config_.controller.settle, mpc::ControllerContext{placement.true_leg, config_.controller.mpc, nullptr,
+                                                            config_.controller.options_of(config_.controller.settle)});
       if (!movement(*settler, Phase::settle,
                     mpc::straight_waypoints(reading_.q, start, config_.protocol.trajectory.q_step), 30.0, out,
                     /*record=*/false)) {
@@ -148,7 +149,8 @@ class TrialRunner {
     if (sensed_on_) sensing_.reset(reading_);
     out.sensed = sensed_on_;
     const std::unique_ptr<mpc::LimbController> made = mpc::make_controller(
-        config_.controller.type, mpc::ControllerContext{model_.params(), config_.controller.mpc, hooks_.qp_record});
+        config_.controller.type, mpc::ControllerContext{model_.params(), config_.controller.mpc, hooks_.qp_record,
+                                                        config_.controller.options_of(config_.controller.type)});
     mpc::LimbController& controller = *made;
     out.diagnostic_names = controller.diagnostic_names();
     const double move_cap = config_.protocol.cap_factor * std::max(m.allowed_time, period_);
@@ -239,7 +241,7 @@ class TrialRunner {
       for (int i = 0; i < 2; ++i) state_.force.segment<2>(2 * i) = reading_.paddles[i].force;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    controller.step(state_, target - state_.q, step_);
+    controller.step(mpc::ControlInstant{reading_time(), period_}, state_, target - state_.q, step_);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int i = 0; i < 2; ++i)
       world_.controller().set_equilibrium(i, world_.controller().equilibrium(i) + step_.dx_eq.segment<2>(2 * i));
@@ -276,6 +278,7 @@ class TrialRunner {
     r.f_predicted = step_.f_predicted;
     r.kind = step_.kind;
     r.diagnostics = step_.diagnostics;
+    r.solver_iterations = step_.solver_iterations;
     if (sensed) {
       r.sensed_q = state_.q;
       r.sensed_force = state_.force;

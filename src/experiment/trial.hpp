@@ -33,6 +33,7 @@ struct StepRecord {
   limb::ContactVector f_predicted;
   mpc::StepKind kind = mpc::StepKind::hard;
   std::vector<mpc::Diagnostic> diagnostics;  // the controller's, named in TrialResult
+  long long solver_iterations = 0;           // the controller's typed count (mpc::ControlStep), summed by the metrics
   limb::Vec2 sensed_q;        // with a sensing stage: what the controller was given
   limb::ContactVector sensed_force;
   limb::Vec2 slip;            // m, paddle centre along the link since the start
@@ -70,7 +71,7 @@ struct TrialMetrics {
   bool platform_contact = false;
   double max_trunk_displacement = 0.0;  // m
   int mpc_steps = 0, soft_steps = 0, failed_steps = 0;
-  long qp_iterations = 0;       // sum of the controller's "iterations" diagnostic, if it has one
+  long qp_iterations = 0;       // sum of the steps' solver_iterations (mpc::ControlStep)
   // One-step prediction of the linear model: RMS of (measured - predicted)
   // at the next MPC step, and RMS of the measured change itself for scale.
   // Only pairs one controller period apart count (not across a phase change,

@@ -24,9 +24,8 @@ struct MpcParams {
   qp::Backend backend = qp::Backend::active_set;
   bool soft_mode = true;
   bool geometric_stiffness = false;  // exact derivative instead of Eq. 17's constant J
-  // velocity_mpc only: aim at the pose extrapolated from the last step's
-  // motion, dq_des - velocity_gain (q - q_previous). The paper's MPC ignores it.
-  double velocity_gain = 3.0;
+  // Options of one controller (velocity_mpc's velocity_gain) are not here:
+  // each controller declares its own (mpc/limb_controller.hpp).
 };
 
 // What the controller is given (the paper: current configuration, paddle

@@ -13,6 +13,7 @@ namespace {
 struct Entry {
   std::string description;
   ControllerFactory factory;
+  std::vector<schema::Key> options = {};  // none for most
 };
 
 // The paper's MPC with one thing taken away, as a reviewer would ask.
@@ -42,11 +43,11 @@ std::map<std::string, Entry>& registry() {
         "static holding offset, within the step limit",
         make_kinematic_controller}},
       {"velocity_mpc",
-       {"the paper's MPC aiming at the pose extrapolated from the last step's motion (controller.velocity_gain)",
-        make_velocity_mpc}},
+       {"the paper's MPC aiming at the pose extrapolated from the leg's measured motion",
+        make_velocity_mpc, velocity_mpc_options()}},
       {"tracking_mpc",
-       {"velocity_mpc damping only the leg's motion relative to its moving target (controller.velocity_gain)",
-        make_tracking_mpc}},
+       {"velocity_mpc damping only the leg's motion relative to its moving target", make_tracking_mpc,
+        velocity_mpc_options()}},
   };
   return entries;
 }
@@ -58,9 +59,10 @@ std::mutex& registry_mutex() {
 
 }  // namespace
 
-void register_controller(const std::string& name, const std::string& description, ControllerFactory factory) {
+void register_controller(const std::string& name, const std::string& description, ControllerFactory factory,
+                         std::vector<schema::Key> options) {
   const std::lock_guard<std::mutex> lock(registry_mutex());
-  registry()[name] = Entry{description, std::move(factory)};
+  registry()[name] = Entry{description, std::move(factory), std::move(options)};
 }
 
 bool has_controller(const std::string& name) {
@@ -81,6 +83,24 @@ std::string controller_description(const std::string& name) {
   return it == registry().end() ? "" : it->second.description;
 }
 
+std::vector<schema::Key> controller_options(const std::string& name) {
+  const std::lock_guard<std::mutex> lock(registry_mutex());
+  const auto it = registry().find(name);
+  return it == registry().end() ? std::vector<schema::Key>{} : it->second.options;
+}
+
+ControllerOptions resolve_options(const std::string& name, const ControllerOptions& given) {
+  const std::vector<schema::Key> keys = controller_options(name);
+  ControllerOptions out(keys);
+  for (const auto& [option, value] : given.all()) {
+    if (!out.has(option)) throw std::invalid_argument("controller " + name + " has no option '" + option + "'");
+    if (out.at(option).index() != value.index())
+      throw std::invalid_argument("controller " + name + "'s option '" + option + "' has another type");
+    out.set(option, value);
+  }
+  return out;
+}
+
 std::unique_ptr<LimbController> make_controller(const std::string& name, const ControllerContext& context) {
   ControllerFactory factory;
   {
@@ -93,7 +113,9 @@ std::unique_ptr<LimbController> make_controller(const std::string& name, const C
     }
     factory = it->second.factory;
   }
-  return factory(context);
+  ControllerContext resolved = context;
+  resolved.options = resolve_options(name, context.options);
+  return factory(resolved);
 }
 
 }  // namespace limbmpc::mpc

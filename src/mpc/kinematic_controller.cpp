@@ -20,7 +20,8 @@ class KinematicController final : public LimbController {
     return names;
   }
 
-  void step(const MeasuredState& state, const limb::JointVector& dq_des, ControlStep& out) override {
+  void step(const ControlInstant&, const MeasuredState& state, const limb::JointVector& dq_des,
+            ControlStep& out) override {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     const limb::JointVector target = state.q + dq_des;
     const limb::ContactJacobian jac = model_.contact_jacobian(state.q);
@@ -47,6 +48,7 @@ class KinematicController final : public LimbController {
     out.f_predicted.setConstant(state.force.size(), nan);
     out.diagnostics.resize(1);
     out.diagnostics[0] = scale;
+    out.solver_iterations = 0;
   }
 
  private:

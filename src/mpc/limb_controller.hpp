@@ -7,7 +7,14 @@
 //
 // Adding a controller: one file that implements LimbController and a
 // factory, plus one line in controller_registry.cpp (or, at run time,
-// register_controller). README, "Controllers", has a worked example.
+// register_controller) that names it, says what it is and declares its
+// options. README, "Controllers", has a worked example.
+//
+// A controller's options are its own: each is declared once (name, type,
+// default, range, one line of doc: a schema::Key), read from the config's
+// section named after the controller (controller: {type: velocity_mpc,
+// velocity_mpc: {velocity_gain: 9}}), validated like every key, and only the
+// options of the controllers a trial uses enter its config hash.
 #pragma once
 
 #include <functional>
@@ -16,6 +23,7 @@
 #include <variant>
 #include <vector>
 
+#include "common/schema.hpp"
 #include "limb/limb_params.hpp"
 #include "mpc/controller.hpp"
 
@@ -32,13 +40,27 @@ struct ControlStep {
   limb::JointVector q_predicted;      // the controller's prediction for the next instant
   limb::ContactVector f_predicted;    // (NaN where it makes none)
   std::vector<Diagnostic> diagnostics;  // one per LimbController::diagnostic_names(), in order
+  long long solver_iterations = 0;    // iterations of the solver(s) this step ran (0 without one); metrics sum them
 };
+
+// When a control step happens: the time of its measurement and the control
+// period (the time until the next step), both in s of simulated time, so that
+// a controller's gains can be rates (per s) rather than per step.
+struct ControlInstant {
+  double time = 0.0;    // s since the trial proper started (negative while settling)
+  double period = 0.0;  // s, 1 / controller.rate_hz
+};
+
+// The values of one controller's options (every declared option, defaults
+// filled in), read with options.number("velocity_gain") and the like.
+using ControllerOptions = schema::Values;
 
 // What a controller is built from.
 struct ControllerContext {
   limb::LimbParams model;            // the controller's own model of the limb
-  MpcParams mpc;                     // weights, limits and solver: each controller uses what applies
+  MpcParams mpc;                     // the Fig. 2 QP's weights, limits and solver, shared: each uses what applies
   std::vector<qp::Problem>* qp_record = nullptr;  // where QP-based controllers append their QPs (benchmarks)
+  ControllerOptions options = {};    // this controller's own options; make_controller fills in the defaults
 };
 
 class LimbController {
@@ -46,20 +68,29 @@ class LimbController {
   virtual ~LimbController() = default;
   // Column names of the diagnostics this controller reports in steps.csv.
   virtual const std::vector<std::string>& diagnostic_names() const = 0;
-  // One control step from the measured state toward dq_des (the active
-  // waypoint minus the measured angles). Fills `out` entirely.
-  virtual void step(const MeasuredState& state, const limb::JointVector& dq_des, ControlStep& out) = 0;
+  // One control step at `now` from the measured state toward dq_des (the
+  // active waypoint minus the measured angles). Fills `out` entirely.
+  virtual void step(const ControlInstant& now, const MeasuredState& state, const limb::JointVector& dq_des,
+                    ControlStep& out) = 0;
 };
 
 using ControllerFactory = std::function<std::unique_ptr<LimbController>(const ControllerContext&)>;
 
 // The registry. Built-in controllers are listed in controller_registry.cpp;
-// register_controller adds (or replaces) one at run time.
-void register_controller(const std::string& name, const std::string& description, ControllerFactory factory);
+// register_controller adds (or replaces) one at run time, with its options.
+void register_controller(const std::string& name, const std::string& description, ControllerFactory factory,
+                         std::vector<schema::Key> options = {});
 bool has_controller(const std::string& name);
 std::vector<std::string> controller_names();           // sorted
 std::string controller_description(const std::string& name);
-// Throws std::invalid_argument naming the known controllers for an unknown name.
+// The options a controller declares (none for an unknown name).
+std::vector<schema::Key> controller_options(const std::string& name);
+// Every declared option at its default, overlaid with those `given` holds.
+// Throws std::invalid_argument for a name `given` holds that the controller
+// does not declare, or of the wrong type.
+ControllerOptions resolve_options(const std::string& name, const ControllerOptions& given);
+// Throws std::invalid_argument naming the known controllers for an unknown
+// name; context.options go through resolve_options.
 std::unique_ptr<LimbController> make_controller(const std::string& name, const ControllerContext& context);
 
 }  // namespace limbmpc::mpc

@@ -14,7 +14,8 @@ class PaperMpc final : public LimbController {
     return names;
   }
 
-  void step(const MeasuredState& state, const limb::JointVector& dq_des, ControlStep& out) override {
+  void step(const ControlInstant&, const MeasuredState& state, const limb::JointVector& dq_des,
+            ControlStep& out) override {
     mpc_.step(state, dq_des, step_);
     out.dx_eq = step_.dx_eq;
     out.kind = step_.kind;
@@ -26,6 +27,7 @@ class PaperMpc final : public LimbController {
     out.diagnostics[1] = static_cast<long long>(step_.iterations);
     out.diagnostics[2] = static_cast<long long>(step_.relaxed.size());
     out.diagnostics[3] = active_set_text(step_.active, mpc_.last_problem().rows());
+    out.solver_iterations = step_.iterations;
   }
 
  private:

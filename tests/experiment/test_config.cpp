@@ -127,6 +127,124 @@ TEST(ConfigDump, RoundTripsEveryKey) {
   EXPECT_NE(hash_text(once), hash_text(dump_config(Config{})));
 }
 
+// Each controller's options, in its own section of `controller`.
+std::string config_error(const std::string& text) {
+  try {
+    parse_config(text, "c.yaml");
+  } catch (const yaml::ConfigError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(ControllerOptions, AreReadFromTheSectionNamedAfterTheController) {
+  const Config c = parse_config("controller:\n  type: velocity_mpc\n  velocity_mpc:\n    velocity_gain: 12\n", "c.yaml");
+  EXPECT_DOUBLE_EQ(c.controller.options_of("velocity_mpc").number("velocity_gain"), 12.0);
+  // Every declared option is filled in: the default where the file says nothing.
+  const Config d = parse_config("controller: {type: tracking_mpc}\n", "c.yaml");
+  EXPECT_DOUBLE_EQ(d.controller.options.at("tracking_mpc").number("velocity_gain"), 9.0);
+  // Dumped where it differs from its default, and read back the same.
+  const std::string text = dump_config(c);
+  EXPECT_NE(text.find("  velocity_mpc:\n    velocity_gain: 12\n"), std::string::npos) << text;
+  EXPECT_EQ(dump_config(parse_config(text, "dump.yaml")), text);
+}
+
+TEST(ControllerOptions, AnOptionOfAnotherControllerIsRefusedWithItsLine) {
+  EXPECT_NE(config_error("controller:\n  type: paper_mpc\n  velocity_mpc:\n    velocity_gain: 12\n")
+                .find("c.yaml:3:3: controller.velocity_mpc: options of controller velocity_mpc, which this config "
+                      "does not use (controller.type is paper_mpc, controller.settle paper_mpc)"),
+            std::string::npos)
+      << config_error("controller:\n  type: paper_mpc\n  velocity_mpc:\n    velocity_gain: 12\n");
+  // tracking_mpc's section is not velocity_mpc's, though their options share a name.
+  EXPECT_NE(config_error("controller: {type: tracking_mpc, velocity_mpc: {velocity_gain: 12}}\n")
+                .find("c.yaml:1:34: controller.velocity_mpc: options of controller velocity_mpc"),
+            std::string::npos);
+  // Via --set too.
+  try {
+    parse_config("", "<defaults>", {"controller.kinematic.step=0.1"});
+    FAIL();
+  } catch (const yaml::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set: controller.kinematic: options of controller kinematic"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ControllerOptions, UnknownOrOutOfRangeOptionsAreRefusedWithTheirLine) {
+  EXPECT_NE(config_error("controller:\n  type: velocity_mpc\n  velocity_mpc:\n    velocity_gain: -1\n")
+                .find("c.yaml:4:20: controller.velocity_mpc.velocity_gain: must be >= 0 (got -1)"),
+            std::string::npos);
+  EXPECT_NE(config_error("controller:\n  type: velocity_mpc\n  velocity_mpc:\n    gain: 2\n")
+                .find("c.yaml:4:5: controller.velocity_mpc.gain: unknown key"),
+            std::string::npos);
+  EXPECT_NE(config_error("controller: {type: velocity_mpc, velocity_mpc: 3}\n")
+                .find("c.yaml:1:48: controller.velocity_mpc: expected a mapping of keys"),
+            std::string::npos)
+      << config_error("controller: {type: velocity_mpc, velocity_mpc: 3}\n");
+  // paper_mpc declares none: any key of its section is unknown.
+  EXPECT_NE(config_error("controller: {paper_mpc: {velocity_gain: 9}}\n")
+                .find("c.yaml:1:26: controller.paper_mpc.velocity_gain: unknown key"),
+            std::string::npos);
+}
+
+// velocity_gain was a shared key, per step; every resolved config carries
+// it as the fixed line "velocity_gain: 3", which is still read (and means
+// nothing). Any other value points to the controller's own option.
+TEST(ControllerOptions, TheFormerSharedVelocityGainIsReadOnlyAsTheFixedLine) {
+  EXPECT_EQ(config_error("controller: {velocity_gain: 3}\n"), "(accepted)");
+  EXPECT_EQ(config_error("controller: {type: velocity_mpc, velocity_gain: 3}\n"), "(accepted)");
+  const std::string moved = config_error("controller:\n  type: velocity_mpc\n  velocity_gain: 2\n");
+  EXPECT_NE(moved.find("c.yaml:3:18: controller.velocity_gain: is velocity_mpc's and tracking_mpc's own option now, "
+                       "in 1/s: write controller.velocity_mpc.velocity_gain"),
+            std::string::npos)
+      << moved;
+}
+
+// Only the options of the controllers a trial uses are its identity, and
+// the default config's text (so its hash and every committed trial id) is
+// what it was before controllers had options.
+TEST(ControllerOptions, OnlyTheOptionsOfTheControllersInUseEnterTheIdentity) {
+  const Config base = default_config("right_leg");
+  Config other = base;
+  mpc::ControllerOptions gains;
+  gains.set("velocity_gain", 20.0);
+  other.controller.options["velocity_mpc"] = gains;  // velocity_mpc is not in use
+  EXPECT_EQ(dump_config(other), dump_config(base));
+  EXPECT_EQ(config_identity(other), config_identity(base));
+  // In use, it does.
+  other.controller.type = "velocity_mpc";
+  Config velocity = other;
+  velocity.controller.options["velocity_mpc"] = mpc::ControllerOptions{};
+  EXPECT_NE(hash_text(config_identity(other)), hash_text(config_identity(velocity)));
+  // As the settling controller too.
+  other.controller.type = "paper_mpc";
+  other.controller.settle = "velocity_mpc";
+  Config settle_default = other;
+  settle_default.controller.options.erase("velocity_mpc");
+  EXPECT_NE(dump_config(other), dump_config(settle_default));
+  EXPECT_NE(dump_config(settle_default), dump_config(base));  // the settling controller is named
+  // The default's controller section as it always was.
+  EXPECT_NE(dump_config(base).find("  geometric_stiffness: false\n  velocity_gain: 3\n  infeasible_streak: 45\n"),
+            std::string::npos);
+  // velocity_mpc at its default gain writes what it wrote before the option was its own.
+  Config v = parse_config("controller: {type: velocity_mpc}\n", "v.yaml");
+  EXPECT_NE(dump_config(v).find("  velocity_gain: 3\n  infeasible_streak: 45\n"), std::string::npos);
+}
+
+TEST(ControllerOptions, TheSettlingControllerIsConfigurable) {
+  const Config c = parse_config("controller:\n  settle: velocity_mpc\n  velocity_mpc: {velocity_gain: 6}\n", "c.yaml");
+  EXPECT_EQ(c.controller.settle, "velocity_mpc");
+  EXPECT_EQ(c.controller.type, "paper_mpc");
+  EXPECT_DOUBLE_EQ(c.controller.options_of("velocity_mpc").number("velocity_gain"), 6.0);
+  const std::string text = dump_config(c);
+  EXPECT_NE(text.find("  settle: \"velocity_mpc\"\n  velocity_mpc:\n    velocity_gain: 6\n"), std::string::npos)
+      << text;
+  EXPECT_EQ(dump_config(parse_config(text, "dump.yaml")), text);
+  EXPECT_EQ(Config{}.controller.settle, "paper_mpc");
+  EXPECT_NE(config_error("controller: {settle: pid}\n").find("c.yaml:1:22: controller.settle: must be one of"),
+            std::string::npos);
+}
+
 TEST(ConfigOverrides, SetChangesAnyKeyWithTheSameValidation) {
   const Config c = parse_config("", "<defaults>", {"protocol.goal=[0.5,0.1]", "model.mass_scale=1.15"});
   EXPECT_DOUBLE_EQ(c.protocol.goal[0], 0.5);
@@ -161,15 +279,15 @@ TEST(ConfigOverrides, WithLaysAFilesKeysOverTheBaseAndItsErrorsNameIt) {
   const std::vector<std::string> beyond = overrides_from_file(LIMBMPC_SOURCE_DIR "/configs/beyond_paper.yaml");
   const Config c = parse_config("protocol: {goal: [0.5, 0.1]}\ncontroller: {rate_hz: 2.5}\n", "base.yaml", beyond);
   EXPECT_EQ(c.controller.type, "tracking_mpc");
-  EXPECT_DOUBLE_EQ(c.controller.mpc.velocity_gain, 3.0);
+  EXPECT_DOUBLE_EQ(c.controller.options_of("tracking_mpc").number("velocity_gain"), 9.0);
   EXPECT_EQ(c.protocol.path, "planned");
   EXPECT_TRUE(c.protocol.skip_unreachable);
   EXPECT_DOUBLE_EQ(c.protocol.goal[0], 0.5);         // the base's keys the file does not name stay
   EXPECT_DOUBLE_EQ(c.controller.rate_hz, 2.5);
   // Later overrides win, and lists are laid over whole.
   std::vector<std::string> o = beyond;
-  o.push_back("controller.velocity_gain=5");
-  EXPECT_DOUBLE_EQ(parse_config("", "<defaults>", o).controller.mpc.velocity_gain, 5.0);
+  o.push_back("controller.tracking_mpc.velocity_gain=5");
+  EXPECT_DOUBLE_EQ(parse_config("", "<defaults>", o).controller.options_of("tracking_mpc").number("velocity_gain"), 5.0);
 
   const fs::path dir = fs::temp_directory_path() / "limbmpc_with_test";
   fs::create_directories(dir);
@@ -181,12 +299,12 @@ TEST(ConfigOverrides, WithLaysAFilesKeysOverTheBaseAndItsErrorsNameIt) {
   const Config l = parse_config("", "<defaults>", overrides_from_file(lists));
   EXPECT_DOUBLE_EQ(l.protocol.goal[1], -0.2);
   EXPECT_EQ(l.scene.noslip_iterations, 2);
-  const std::string bad = write("bad.yaml", "controller:\n  type: tracking_mpc\n  velocity_gain: fast\n");
+  const std::string bad = write("bad.yaml", "controller:\n  type: tracking_mpc\n  tracking_mpc:\n    velocity_gain: fast\n");
   try {
     overrides_from_file(bad);
     FAIL();
   } catch (const yaml::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.yaml:3:18: controller.velocity_gain"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:4:20: controller.tracking_mpc.velocity_gain"), std::string::npos) << e.what();
   }
   const std::string sweep = write("sweep.yaml", "sweep:\n  goals: [[0.3, 0.1]]\n");
   try {
@@ -197,11 +315,12 @@ TEST(ConfigOverrides, WithLaysAFilesKeysOverTheBaseAndItsErrorsNameIt) {
   }
   // A section with no value says nothing (it used to replace the other
   // config's section with null, resetting it to the defaults).
-  const std::string empty = write("empty.yaml", "model:\n  # mass_scale: 2\ncontroller: {velocity_gain: ~}\n");
-  const Config kept = parse_config("model: {mass_scale: 1.15}\ncontroller: {velocity_gain: 4}\n", "base.yaml",
+  const std::string empty = write("empty.yaml", "model:\n  # mass_scale: 2\ncontroller: {tracking_mpc: ~}\n");
+  const Config kept = parse_config("model: {mass_scale: 1.15}\ncontroller: {type: tracking_mpc, tracking_mpc: {velocity_gain: 4}}\n",
+                                   "base.yaml",
                                    overrides_from_file(empty));
   EXPECT_DOUBLE_EQ(kept.model.mass_scale, 1.15);
-  EXPECT_DOUBLE_EQ(kept.controller.mpc.velocity_gain, 4.0);
+  EXPECT_DOUBLE_EQ(kept.controller.options_of("tracking_mpc").number("velocity_gain"), 4.0);
   // A scene file named relative to the laid-over file is found beside it.
   fs::copy_file(LIMBMPC_SOURCE_DIR "/models/supine_human.xml", dir / "scene.xml", fs::copy_options::overwrite_existing);
   const std::string scene = write("scene.yaml", "scene: {model: scene.xml}\n");

@@ -9,6 +9,9 @@ namespace {
 
 ControllerContext paper_context() { return ControllerContext{limb::paper_leg(), MpcParams{}, nullptr}; }
 
+// A control instant at the paper's 3 Hz.
+constexpr ControlInstant kAt3Hz{0.0, 1.0 / 3.0};
+
 MeasuredState holding_state(const limb::LimbModel& model, double thigh, double shank) {
   MeasuredState s;
   s.q.resize(2);
@@ -44,7 +47,7 @@ TEST(Controllers, ThePapersMpcReportsItsQpAndTheAblationsDropTheirRows) {
     ControllerContext context = paper_context();
     context.qp_record = &recorded;
     ControlStep step;
-    make_controller(name, context)->step(state, dq, step);
+    make_controller(name, context)->step(kAt3Hz, state, dq, step);
     EXPECT_EQ(recorded.size(), 1u) << name;
     return recorded.empty() ? qp::Problem{} : recorded.front();
   };
@@ -61,7 +64,7 @@ TEST(Controllers, ThePapersMpcReportsItsQpAndTheAblationsDropTheirRows) {
   EXPECT_GT((no_force.H - full.H).norm(), 0.0);
 
   ControlStep step;
-  make_controller("paper_mpc", paper_context())->step(state, dq, step);
+  make_controller("paper_mpc", paper_context())->step(kAt3Hz, state, dq, step);
   const auto* status = std::get_if<std::string>(&step.diagnostics[0]);
   ASSERT_NE(status, nullptr);
   EXPECT_EQ(*status, "optimal");
@@ -78,7 +81,7 @@ TEST(Controllers, TheKinematicBaselineMovesTheContactsAlongJdqWithinTheStepLimit
   limb::JointVector dq(2);
   dq << 0.002, -0.001;
   ControlStep step;
-  c->step(state, dq, step);
+  c->step(kAt3Hz, state, dq, step);
   EXPECT_EQ(step.kind, StepKind::hard);
   limb::JointVector target = state.q + dq;
   const limb::ContactVector hold = limb::normal_holding_force(model, target);
@@ -88,7 +91,7 @@ TEST(Controllers, TheKinematicBaselineMovesTheContactsAlongJdqWithinTheStepLimit
   EXPECT_FALSE(step.q_predicted.allFinite());  // it predicts nothing
   // A large request is scaled down to the step limit, keeping its direction.
   dq << 0.3, 0.3;
-  c->step(state, dq, step);
+  c->step(kAt3Hz, state, dq, step);
   EXPECT_NEAR(step.dx_eq.lpNorm<Eigen::Infinity>(), 0.01, 1e-15);
   EXPECT_LT(std::get<double>(step.diagnostics[0]), 1.0);
 }
@@ -98,7 +101,9 @@ TEST(Controllers, TheKinematicBaselineMovesTheContactsAlongJdqWithinTheStepLimit
 // moving target is not slowed, and in a hold the two are the same.
 TEST(Controllers, TrackingMpcDampsOnlyMotionRelativeToItsTarget) {
   const limb::LimbModel model(limb::paper_leg());
-  const double k = MpcParams{}.velocity_gain;
+  // The default gain, 9 per s, is 3 per step at 3 Hz (as it was).
+  const double k = resolve_options("velocity_mpc", {}).number("velocity_gain") * kAt3Hz.period;
+  EXPECT_EQ(k, 3.0);
   // The linear cost term of the QP a controller builds at its second step.
   auto second_qp = [&](const char* name, const MeasuredState& s1, const limb::JointVector& dq1,
                        const MeasuredState& s2, const limb::JointVector& dq2) {
@@ -107,8 +112,8 @@ TEST(Controllers, TrackingMpcDampsOnlyMotionRelativeToItsTarget) {
     context.qp_record = &recorded;
     const std::unique_ptr<LimbController> c = make_controller(name, context);
     ControlStep step;
-    c->step(s1, dq1, step);
-    c->step(s2, dq2, step);
+    c->step(kAt3Hz, s1, dq1, step);
+    c->step(kAt3Hz, s2, dq2, step);
     EXPECT_EQ(recorded.size(), 2u) << name;
     return recorded.back().g;
   };
@@ -117,7 +122,7 @@ TEST(Controllers, TrackingMpcDampsOnlyMotionRelativeToItsTarget) {
     ControllerContext context = paper_context();
     context.qp_record = &recorded;
     ControlStep step;
-    make_controller("paper_mpc", context)->step(s, dq, step);
+    make_controller("paper_mpc", context)->step(kAt3Hz, s, dq, step);
     return recorded.back().g;
   };
   const MeasuredState s1 = holding_state(model, 0.30, 0.00);
@@ -136,6 +141,83 @@ TEST(Controllers, TrackingMpcDampsOnlyMotionRelativeToItsTarget) {
   const Eigen::VectorXd hold_tracking = second_qp("tracking_mpc", s1, dq1, s2, dq_hold);
   EXPECT_LT((hold_tracking - second_qp("velocity_mpc", s1, dq1, s2, dq_hold)).norm(), 1e-12);
   EXPECT_LT((hold_tracking - paper_qp(s2, dq_hold - k * moved)).norm(), 1e-12);
+}
+
+// velocity_gain is per second: at 6 Hz the same gain damps the measured
+// motion with half the per-step factor it has at 3 Hz (gain x period).
+TEST(Controllers, VelocityMpcsGainIsPerSecondAtAnyRate) {
+  const limb::LimbModel model(limb::paper_leg());
+  const MeasuredState s1 = holding_state(model, 0.30, 0.00);
+  const MeasuredState s2 = holding_state(model, 0.31, -0.005);
+  limb::JointVector dq(2);
+  dq << 0.01, 0.005;
+  auto linear_term = [&](const char* name, double gain, const ControlInstant& first, const ControlInstant& second,
+                         const limb::JointVector& dq2) {
+    std::vector<qp::Problem> recorded;
+    ControllerContext context = paper_context();
+    context.qp_record = &recorded;
+    if (gain >= 0.0) context.options.set("velocity_gain", gain);
+    const std::unique_ptr<LimbController> c = make_controller(name, context);
+    ControlStep step;
+    c->step(first, s1, dq, step);
+    if (&second != &first) c->step(second, s2, dq2, step);
+    return recorded.back().g;
+  };
+  constexpr ControlInstant at6Hz_0{0.0, 1.0 / 6.0}, at6Hz_1{1.0 / 6.0, 1.0 / 6.0};
+  const limb::JointVector moved = s2.q - s1.q;
+  const double gain = 12.0;  // 1/s
+  const Eigen::VectorXd velocity = linear_term("velocity_mpc", gain, at6Hz_0, at6Hz_1, dq);
+  const Eigen::VectorXd expected = linear_term("paper_mpc", -1.0, at6Hz_1, at6Hz_1, dq - (gain / 6.0) * moved);
+  EXPECT_LT((velocity - expected).norm(), 1e-9 * expected.norm());
+  // Not what the same number per step would give (12 x moved), nor no damping.
+  EXPECT_GT((velocity - linear_term("paper_mpc", -1.0, at6Hz_1, at6Hz_1, dq - gain * moved)).norm(), 1e-6);
+  EXPECT_GT((velocity - linear_term("paper_mpc", -1.0, at6Hz_1, at6Hz_1, dq)).norm(), 1e-6);
+  // The same gain at 3 Hz is twice the per-step factor.
+  constexpr ControlInstant at3Hz_1{1.0 / 3.0, 1.0 / 3.0};
+  EXPECT_LT((linear_term("velocity_mpc", gain, kAt3Hz, at3Hz_1, dq) -
+             linear_term("paper_mpc", -1.0, at3Hz_1, at3Hz_1, dq - (gain / 3.0) * moved))
+                .norm(),
+            1e-9 * expected.norm());
+}
+
+TEST(Controllers, OptionsAreDeclaredPerControllerAndUnknownOnesRefused) {
+  const std::vector<schema::Key> keys = controller_options("velocity_mpc");
+  ASSERT_EQ(keys.size(), 1u);
+  EXPECT_EQ(keys[0].name, "velocity_gain");
+  EXPECT_EQ(keys[0].type, schema::Type::number);
+  EXPECT_FALSE(keys[0].doc.empty());
+  EXPECT_TRUE(controller_options("paper_mpc").empty());
+  EXPECT_DOUBLE_EQ(resolve_options("tracking_mpc", {}).number("velocity_gain"), 9.0);
+  ControllerOptions wrong;
+  wrong.set("velocity_gain", 1.0);
+  try {
+    resolve_options("paper_mpc", wrong);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("controller paper_mpc has no option 'velocity_gain'"), std::string::npos);
+  }
+  ControllerContext context = paper_context();
+  context.options = wrong;
+  EXPECT_THROW(make_controller("kinematic", context), std::invalid_argument);
+  wrong.set("velocity_gain", std::string("fast"));
+  EXPECT_THROW(resolve_options("velocity_mpc", wrong), std::invalid_argument);
+}
+
+// The solver's iterations are a typed field of the step (the metrics sum
+// it), the same count as paper_mpc's "iterations" column of steps.csv.
+TEST(Controllers, StepsReportTheirSolverIterationsInATypedField) {
+  const limb::LimbModel model(limb::paper_leg());
+  const MeasuredState state = holding_state(model, 0.3, 0.0);
+  limb::JointVector dq(2);
+  dq << 0.05, 0.05;  // far enough that the step limit binds: the active set works
+  ControlStep step;
+  step.solver_iterations = -1;
+  make_controller("paper_mpc", paper_context())->step(kAt3Hz, state, dq, step);
+  EXPECT_GT(step.solver_iterations, 0);
+  EXPECT_EQ(step.solver_iterations, std::get<long long>(step.diagnostics[1]));
+  step.solver_iterations = -1;
+  make_controller("kinematic", paper_context())->step(kAt3Hz, state, dq, step);
+  EXPECT_EQ(step.solver_iterations, 0);
 }
 
 }  // namespace
