@@ -61,7 +61,7 @@ target_link_libraries(limbmpc_qpfile PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp cli/cmd_qp.cpp cli/cmd_render.cpp cli/cmd_hold.cpp
                cli/cmd_trial.cpp cli/cmd_run.cpp cli/trial_frames.cpp cli/cmd_video.cpp cli/cmd_filmstrip.cpp cli/cmd_view.cpp
-               cli/cmd_scene.cpp)
+               cli/cmd_scene.cpp cli/cmd_schema.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(limbmpc PRIVATE Threads::Threads limbmpc_experiment limbmpc_render limbmpc_qpfile limbmpc_qp CLI11::CLI11 limbmpc_warnings)
 set_target_properties(limbmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

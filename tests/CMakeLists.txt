@@ -132,3 +132,7 @@ add_test(NAME SmokeSweep.RunsThroughLimbmpcRun
 # An installed (and then moved) binary reads the installed scene, not the source tree's.
 add_test(NAME Install.BinaryFindsItsInstalledModels
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR})
+
+# configs/README.md's table of controller options is what `limbmpc schema` prints.
+add_test(NAME Schema.TheReadmesTableIsTheGeneratedOne
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/schema_table.sh $<TARGET_FILE:limbmpc>)

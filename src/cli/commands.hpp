@@ -29,5 +29,6 @@ Command add_video_command(CLI::App& app);
 Command add_filmstrip_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
 Command add_scene_command(CLI::App& app);
+Command add_schema_command(CLI::App& app);
 
 }  // namespace limbmpc::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
       add_filmstrip_command(app),
       add_view_command(app),
       add_scene_command(app),
+      add_schema_command(app),
   };
 
   try {
