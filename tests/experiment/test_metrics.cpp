@@ -61,6 +61,26 @@ TEST(MetricsSuccess, AllCriteriaMet) {
   EXPECT_EQ(r.metrics.failure, "");
 }
 
+// The iteration count is the steps' typed field, whatever the controller
+// names its diagnostics: a column called "iterations" with other numbers
+// is not counted, and a controller without it is.
+TEST(MetricsIterations, AreTheSumOfTheStepsTypedField) {
+  TrialResult r = successful_trial();
+  r.diagnostic_names = {"iterations"};
+  long long expected = 0;
+  for (std::size_t k = 0; k < r.steps.size(); ++k) {
+    r.steps[k].solver_iterations = static_cast<long long>(k % 4);
+    r.steps[k].diagnostics = {1000LL};
+    expected += static_cast<long long>(k % 4);
+  }
+  compute_metrics(config(), r);
+  EXPECT_EQ(r.metrics.qp_iterations, expected);
+  EXPECT_GT(expected, 0);
+  r.diagnostic_names = {"solves"};  // another name: the same count
+  compute_metrics(config(), r);
+  EXPECT_EQ(r.metrics.qp_iterations, expected);
+}
+
 TEST(MetricsSuccess, SlipAboveTheLimitFails) {
   TrialResult r = successful_trial();
   r.steps[3].slip[1] = 0.02;

@@ -159,8 +159,8 @@ TEST(Controllers, VelocityMpcsGainIsPerSecondAtAnyRate) {
     if (gain >= 0.0) context.options.set("velocity_gain", gain);
     const std::unique_ptr<LimbController> c = make_controller(name, context);
     ControlStep step;
-    c->step(first, s1, dq, step);
-    if (&second != &first) c->step(second, s2, dq2, step);
+    if (&second != &first) c->step(first, s1, dq, step);  // else one step only, at the second state
+    c->step(second, s2, dq2, step);
     return recorded.back().g;
   };
   constexpr ControlInstant at6Hz_0{0.0, 1.0 / 6.0}, at6Hz_1{1.0 / 6.0, 1.0 / 6.0};
