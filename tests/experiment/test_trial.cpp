@@ -10,6 +10,7 @@
 
 namespace limbmpc::mpc {
 std::unique_ptr<LimbController> make_follow_contacts(const ControllerContext& context);  // follow_contacts_controller.cpp
+std::vector<schema::Key> follow_contacts_options();
 }  // namespace limbmpc::mpc
 
 namespace limbmpc::experiment {
@@ -126,7 +127,10 @@ TEST(Trial, AControllerDefinedInATestRunsThroughTheProtocol) {
       static const std::vector<std::string> names = {"calls", "note"};
       return names;
     }
-    void step(const mpc::MeasuredState& state, const limb::JointVector&, mpc::ControlStep& out) override {
+    explicit HoldStill(std::vector<mpc::ControlInstant>* seen) : seen_(seen) {}
+    void step(const mpc::ControlInstant& now, const mpc::MeasuredState& state, const limb::JointVector&,
+              mpc::ControlStep& out) override {
+      seen_->push_back(now);
       out.dx_eq.setZero(state.force.size());
       out.kind = mpc::StepKind::hard;
       out.q_predicted = state.q;
@@ -136,12 +140,23 @@ TEST(Trial, AControllerDefinedInATestRunsThroughTheProtocol) {
 
    private:
     long long calls_ = 0;
+    std::vector<mpc::ControlInstant>* seen_;
   };
+  static std::vector<mpc::ControlInstant> seen;  // outlives the registration
+  seen.clear();
   mpc::register_controller("test_hold_still", "keeps the paddles where they are",
-                           [](const mpc::ControllerContext&) { return std::make_unique<HoldStill>(); });
-  const Config config = parse_config("controller: {type: test_hold_still}\nprotocol: {goal: [0.3, 0.0], cap_factor: 1.2}\n",
+                           [](const mpc::ControllerContext&) { return std::make_unique<HoldStill>(&seen); });
+  const Config config = parse_config("controller: {type: test_hold_still, rate_hz: 4}\n"
+                                     "protocol: {goal: [0.3, 0.0], cap_factor: 1.2}\n",
                                      "<test>");
   const TrialResult r = run_trial(scene(), config);
+  // step() is told the time of its measurement and the control period.
+  ASSERT_EQ(seen.size(), r.steps.size());
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    EXPECT_DOUBLE_EQ(seen[k].period, 0.25) << k;
+    EXPECT_DOUBLE_EQ(seen[k].time, r.steps[k].time) << k;
+    EXPECT_NEAR(seen[k].time, 0.25 * static_cast<double>(k), 1e-9) << k;
+  }
   EXPECT_FALSE(r.metrics.success);
   EXPECT_NE(r.metrics.failure.find("timeout in lift"), std::string::npos) << r.metrics.failure;
   ASSERT_EQ(r.diagnostic_names, (std::vector<std::string>{"calls", "note"}));
@@ -157,10 +172,12 @@ TEST(Trial, AControllerDefinedInATestRunsThroughTheProtocol) {
 // README's worked example (follow_contacts_controller.cpp), registered the
 // way controller_registry.cpp's one line would: the leg follows it upward.
 TEST(Trial, TheReadmesExampleControllerRunsThroughTheProtocol) {
-  mpc::register_controller("follow_contacts", "each paddle follows J dq_des, at most 5 mm a step",
-                           mpc::make_follow_contacts);
-  const Config config = parse_config("controller: {type: follow_contacts}\nprotocol: {goal: [0.35, 0.0], hold_time: 1}\n",
+  mpc::register_controller("follow_contacts", "each paddle follows J dq_des, at most step_limit a step",
+                           mpc::make_follow_contacts, mpc::follow_contacts_options());
+  const Config config = parse_config("controller: {type: follow_contacts, follow_contacts: {step_limit: 0.004}}\n"
+                                     "protocol: {goal: [0.35, 0.0], hold_time: 1}\n",
                                      "<test>");
+  EXPECT_DOUBLE_EQ(config.controller.options_of("follow_contacts").number("step_limit"), 0.004);
   const TrialResult r = run_trial(scene(), config);
   ASSERT_EQ(r.diagnostic_names, (std::vector<std::string>{"step_scale"}));
   ASSERT_GT(r.steps.size(), 10u);
@@ -173,6 +190,24 @@ TEST(Trial, TheReadmesExampleControllerRunsThroughTheProtocol) {
   }
   // Lifted from 0.2 rad most of the way to 0.35 rad.
   EXPECT_GT(highest, 0.3) << r.metrics.failure;
+  // Its option is its step limit: no paddle's equilibrium moved more in a step.
+  for (std::size_t k = 1; k < r.steps.size(); ++k) {
+    if (r.steps[k].phase != r.steps[k - 1].phase) continue;
+    EXPECT_LE((r.steps[k].x_eq - r.steps[k - 1].x_eq).lpNorm<Eigen::Infinity>(), 0.004 + 1e-12) << k;
+  }
+  EXPECT_EQ(r.metrics.qp_iterations, 0);  // no solver, none counted
+}
+
+// README's block is the file this test binary compiles, from its first #include on.
+TEST(Readme, TheExampleControllerIsTheCompiledFile) {
+  const std::string readme = testing::read_text(LIMBMPC_SOURCE_DIR "/README.md");
+  const std::string file = testing::read_text(LIMBMPC_SOURCE_DIR "/tests/experiment/follow_contacts_controller.cpp");
+  const std::string open = "```cpp\n#include <cmath>\n";
+  const auto start = readme.find(open);
+  ASSERT_NE(start, std::string::npos);
+  const auto end = readme.find("```\n", start + 7);
+  ASSERT_NE(end, std::string::npos);
+  EXPECT_EQ(readme.substr(start + 7, end - start - 7), file.substr(file.find("#include <cmath>")));
 }
 
 TEST(Trial, PerfectSensingIsTheTrialWithoutASensingStageAndTheSeedDecidesTheNoise) {
