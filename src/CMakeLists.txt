@@ -7,7 +7,7 @@ function(limbmpc_library name)
 endfunction()
 
 limbmpc_library(limbmpc_common
-  SOURCES common/yaml_reader.cpp common/json.cpp common/number_format.cpp common/atomic_file.cpp
+  SOURCES common/yaml_reader.cpp common/json.cpp common/number_format.cpp common/atomic_file.cpp common/schema.cpp
           common/file_lock.cpp
   DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 add_dependencies(limbmpc_common limbmpc_version)
@@ -30,7 +30,7 @@ file(GLOB LIMBMPC_MPC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpc/
 list(SORT LIMBMPC_MPC_SOURCES)
 limbmpc_library(limbmpc_mpc
   SOURCES ${LIMBMPC_MPC_SOURCES}
-  DEPS limbmpc_limb limbmpc_qp)
+  DEPS limbmpc_limb limbmpc_qp limbmpc_common)
 
 limbmpc_library(limbmpc_sim
   SOURCES sim/mujoco_errors.cpp sim/scene.cpp sim/impedance.cpp sim/sensing.cpp sim/sensing_stage.cpp sim/world.cpp
@@ -61,7 +61,7 @@ target_link_libraries(limbmpc_qpfile PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp cli/cmd_qp.cpp cli/cmd_render.cpp cli/cmd_hold.cpp
                cli/cmd_trial.cpp cli/cmd_run.cpp cli/trial_frames.cpp cli/cmd_video.cpp cli/cmd_filmstrip.cpp cli/cmd_view.cpp
-               cli/cmd_scene.cpp)
+               cli/cmd_scene.cpp cli/cmd_schema.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(limbmpc PRIVATE Threads::Threads limbmpc_experiment limbmpc_render limbmpc_qpfile limbmpc_qp CLI11::CLI11 limbmpc_warnings)
 set_target_properties(limbmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

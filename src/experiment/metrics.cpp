@@ -38,14 +38,9 @@ double max_or_nan(double a, double b) { return std::isnan(a) || std::isnan(b) ? 
 
 void compute_metrics(const Config& config, TrialResult& trial) {
   TrialMetrics& m = trial.metrics;
-  // The controller's iteration count, if it reports one (the QP's).
+  // The controllers' solver iterations (the QP's; 0 for one without a solver).
   m.qp_iterations = 0;
-  for (std::size_t d = 0; d < trial.diagnostic_names.size(); ++d) {
-    if (trial.diagnostic_names[d] != "iterations") continue;
-    for (const StepRecord& s : trial.steps)
-      if (d < s.diagnostics.size())
-        if (const auto* n = std::get_if<long long>(&s.diagnostics[d])) m.qp_iterations += *n;
-  }
+  for (const StepRecord& s : trial.steps) m.qp_iterations += s.solver_iterations;
   // Sized from the records: one slip per paddle, one angle per link.
   const int n_paddles = trial.steps.empty() ? static_cast<int>(trial.paddle_names.size())
                                             : static_cast<int>(trial.steps.front().slip.size());
