@@ -80,8 +80,8 @@ std::string dump(const Config& c, bool derived) {
     << "  solver: " << qp::to_string(m.backend) << "\n"
     << "  soft_mode: " << (m.soft_mode ? "true" : "false") << "\n"
     << "  geometric_stiffness: " << (m.geometric_stiffness ? "true" : "false") << "\n";
-  // Written only when set, so that configs (and their hashes) from before
-  // the key existed stay as they were.
+  // Always written, default or not: a canonical dump has every key (the
+  // config hashes of runs from before the key existed changed with it).
   s << "  velocity_gain: " << n(m.velocity_gain) << "\n";
   s << "  infeasible_streak: " << c.controller.infeasible_streak << "\n";
   const SensingConfig& sn = c.sensing;
