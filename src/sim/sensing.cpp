@@ -1,6 +1,7 @@
 #include "sim/sensing.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace limbmpc::sim {
 
@@ -52,7 +53,9 @@ void Sensor::read(const mjModel* m, const mjData* d, Measurement& out) const {
   const std::array<int, 2>& links = ids_.links;
   for (int i = 0; i < 2; ++i) {
     PaddleReading& p = out.paddles[i];
-    if (p.contacts > 0) p.contact_point = weighted[i] / weight[i];
+    // No contact, no contact point: NaN, never what the reading held before.
+    p.contact_point = p.contacts > 0 ? limb::Vec2(weighted[i] / weight[i])
+                                     : limb::Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
     // Positions along the link from its proximal joint (the body origin).
     const limb::Vec2 joint(d->xpos[3 * links[i]], d->xpos[3 * links[i] + 2]);
     const limb::Vec2 axis(std::cos(out.q[i]), std::sin(out.q[i]));

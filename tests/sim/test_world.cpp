@@ -178,6 +178,32 @@ TEST(World, FreePaddleFollowsTheMassSpringDamperItShouldBe) {
   EXPECT_NEAR(end.x(), step * (1 - std::exp(s1 * 3.0)), 1e-4 * step);
 }
 
+// A paddle without contact has no contact point: it reads NaN, not what
+// the Measurement held before (it was left as it was, uninitialised in a
+// fresh one).
+TEST(World, APaddleWithoutContactReadsNoContactPoint) {
+  World w(scene(), WorldConfig{});
+  w.set_limb_pose(0.2, -0.1);
+  place_paddles(w);
+  Measurement r;
+  w.measure(r);
+  ASSERT_GT(r.paddles[0].contacts + r.paddles[1].contacts, 0) << "placed paddles should touch the leg";
+  // Pull both paddles 20 cm below the leg: the leg rests on the platform.
+  for (int i = 0; i < 2; ++i)
+    w.controller().set_equilibrium(i, w.controller().equilibrium(i) - limb::Vec2(0.0, 0.2));
+  for (int k = 0; k < 1500; ++k) w.step();
+  for (int i = 0; i < 2; ++i) r.paddles[i].contact_point = limb::Vec2(123.0, 456.0);  // a stale value
+  w.measure(r);
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(r.paddles[i].contacts, 0) << "paddle " << i << " still touches the leg";
+    EXPECT_TRUE(std::isnan(r.paddles[i].contact_point[0]) && std::isnan(r.paddles[i].contact_point[1]))
+        << "paddle " << i << ": " << r.paddles[i].contact_point.transpose();
+  }
+  Measurement fresh;
+  w.measure(fresh);
+  for (int i = 0; i < 2; ++i) EXPECT_TRUE(fresh.paddles[i].contact_point.array().isNaN().all()) << i;
+}
+
 TEST(World, SameStateSameTrajectory) {
   World a(scene(), WorldConfig{}), b(scene(), WorldConfig{});
   for (World* w : {&a, &b}) {
