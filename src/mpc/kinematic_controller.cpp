@@ -25,19 +25,20 @@ class KinematicController final : public LimbController {
     const limb::JointVector target = state.q + dq_des;
     const limb::ContactJacobian jac = model_.contact_jacobian(state.q);
     out.dx_eq = jac * dq_des;
-    // The holding force at the target pose; no holding force exists for a
-    // pose the contacts cannot balance (a singular model): then only move.
+    // The holding force at the target pose; a model that gives none there
+    // (not finite: a singular or undefined model) only moves. Nothing here
+    // is expected to throw, so nothing is caught: an exception is a bug.
     out.reason.clear();
-    try {
-      const limb::ContactVector hold = limb::normal_holding_force(model_, target);
+    const limb::ContactVector hold = limb::normal_holding_force(model_, target);
+    if (hold.allFinite()) {
       for (int i = 0; i < model_.contacts(); ++i) {
         const limb::Mat2& k = model_.params().contacts[i].stiffness;
         out.dx_eq.segment<2>(2 * i) += k.partialPivLu().solve(hold.segment<2>(2 * i) - state.force.segment<2>(2 * i));
       }
       out.kind = StepKind::hard;
-    } catch (const std::exception& e) {
+    } else {
       out.kind = StepKind::soft;
-      out.reason = std::string("no holding force at the target pose: ") + e.what();
+      out.reason = "no holding force at the target pose: the model's holding force there is not finite";
     }
     const double largest = out.dx_eq.lpNorm<Eigen::Infinity>();
     const double scale = largest > step_limit_ ? step_limit_ / largest : 1.0;

@@ -1,6 +1,10 @@
 // The controller registry, the ablations' QPs and the kinematic baseline.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
 #include "limb/equilibrium.hpp"
 #include "mpc/limb_controller.hpp"
 
@@ -91,6 +95,42 @@ TEST(Controllers, TheKinematicBaselineMovesTheContactsAlongJdqWithinTheStepLimit
   c->step(state, dq, step);
   EXPECT_NEAR(step.dx_eq.lpNorm<Eigen::Infinity>(), 0.01, 1e-15);
   EXPECT_LT(std::get<double>(step.diagnostics[0]), 1.0);
+}
+
+// The baseline's only expected trouble is a pose with no holding force
+// (a step that only moves, marked soft); any exception is a bug to report,
+// not a soft step (it used to catch every std::exception).
+TEST(Controllers, TheKinematicBaselineLetsUnexpectedErrorsThrough) {
+  struct Throwing final : limb::PassiveMoment {
+    limb::JointVector moment(const limb::JointVector&) const override { throw std::logic_error("passive model bug"); }
+    limb::JointMatrix jacobian(const limb::JointVector& q) const override {
+      return limb::JointMatrix::Zero(q.size(), q.size());
+    }
+  };
+  struct Undefined final : limb::PassiveMoment {
+    limb::JointVector moment(const limb::JointVector& q) const override {
+      return limb::JointVector::Constant(q.size(), std::numeric_limits<double>::quiet_NaN());
+    }
+    limb::JointMatrix jacobian(const limb::JointVector& q) const override {
+      return limb::JointMatrix::Zero(q.size(), q.size());
+    }
+  };
+  const limb::LimbModel plain(limb::paper_leg());
+  const MeasuredState state = holding_state(plain, 0.3, 0.0);
+  limb::JointVector dq(2);
+  dq << 0.002, -0.001;
+  ControlStep step;
+
+  ControllerContext throwing = paper_context();
+  throwing.model.passive = std::make_shared<Throwing>();
+  EXPECT_THROW(make_controller("kinematic", throwing)->step(state, dq, step), std::logic_error);
+
+  ControllerContext undefined = paper_context();
+  undefined.model.passive = std::make_shared<Undefined>();
+  make_controller("kinematic", undefined)->step(state, dq, step);
+  EXPECT_EQ(step.kind, StepKind::soft);
+  EXPECT_NE(step.reason.find("no holding force at the target pose"), std::string::npos) << step.reason;
+  EXPECT_TRUE(step.dx_eq.allFinite()) << step.dx_eq.transpose();
 }
 
 // velocity_mpc asks the paper's QP for dq_des - k (q - q_prev); tracking_mpc
