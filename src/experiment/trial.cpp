@@ -116,7 +116,10 @@ class TrialRunner {
         return finish(out);
       }
     }
-    for (double t = 0.0; t < config_.protocol.settle_time; t += world_.model()->opt.timestep) step();
+    // A whole number of steps: summing the timestep in floating point ran
+    // one step too many (2001 for 2.0 s).
+    const long settle_steps = std::lround(config_.protocol.settle_time / world_.model()->opt.timestep);
+    for (long k = 0; k < settle_steps; ++k) step();
     if (world_.faulted()) {
       m.failure = "while settling: " + world_.fault();
       return finish(out);

@@ -117,6 +117,32 @@ TEST(Trial, AnObserverSeesEveryStepAndChangesNothing) {
   EXPECT_GE(counter.first_start, config.protocol.settle_time - 1e-9);
 }
 
+// The settle is a whole number of physics steps: adding the timestep to a
+// float time ran a 2.0 s settle for 2001 steps (0.001 summed 2000 times
+// falls short of 2.0).
+TEST(Trial, TheSettleRunsExactlyItsTimeInSteps) {
+  struct Counter : TrialObserver {
+    long settle_steps = 0;
+    double first_start = -2.0;
+    void on_step(const sim::World&, Phase phase, double trial_start) override {
+      if (phase == Phase::settle && trial_start < 0.0) ++settle_steps;
+      if (trial_start >= 0.0 && first_start < -1.0) first_start = trial_start;
+    }
+  };
+  for (const double settle : {2.0, 0.5, 0.3}) {
+    Counter counter;
+    const Config config = parse_config("", "<defaults>",
+                                       {"protocol.goal=[0.26,-0.04]", "protocol.hold_time=0.5",
+                                        "protocol.settle_time=" + std::to_string(settle)});
+    TrialHooks hooks;
+    hooks.observer = &counter;
+    const TrialResult r = run_trial(scene(), config, hooks);
+    ASSERT_LE(r.metrics.settle_error, config.protocol.trajectory.q_thresh_goal) << "the leg needed a settling move";
+    EXPECT_EQ(counter.settle_steps, std::lround(settle / 0.001)) << settle;
+    EXPECT_NEAR(counter.first_start, settle, 1e-9) << settle;
+  }
+}
+
 // A controller defined here and nowhere else, registered at run time: the
 // trial, its metrics and its files work with it unchanged.
 TEST(Trial, AControllerDefinedInATestRunsThroughTheProtocol) {
