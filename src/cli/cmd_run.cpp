@@ -1,4 +1,5 @@
 // limbmpc run: a sweep from YAML; limbmpc report: tables from run folders.
+#include <charconv>
 #include <iostream>
 #include <memory>
 
@@ -11,17 +12,26 @@
 namespace limbmpc::cli {
 namespace {
 
+// One whole decimal number: std::stoi would take "1x" as 1.
+int parse_shard_number(const std::string& text) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end) throw std::invalid_argument(text);
+  return value;
+}
+
 void parse_shard(const std::string& text, experiment::RunOptions& o) {
   const auto slash = text.find('/');
   try {
     if (slash == std::string::npos) throw std::invalid_argument(text);
-    o.shard_index = std::stoi(text.substr(0, slash));
-    o.shard_count = std::stoi(text.substr(slash + 1));
+    o.shard_index = parse_shard_number(text.substr(0, slash));
+    o.shard_count = parse_shard_number(text.substr(slash + 1));
   } catch (const std::exception&) {
-    throw std::invalid_argument("--shard takes K/N, e.g. 0/4");
+    throw std::invalid_argument("--shard takes K/N, two whole numbers, e.g. 0/4 (got '" + text + "')");
   }
   if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count)
-    throw std::invalid_argument("--shard K/N needs 0 <= K < N");
+    throw std::invalid_argument("--shard K/N needs 0 <= K < N (got '" + text + "')");
 }
 
 }  // namespace

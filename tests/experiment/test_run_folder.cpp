@@ -51,6 +51,21 @@ int csv_rows(const fs::path& csv) {
   return lines - 1;
 }
 
+// One short trial.
+const char* kOne = "protocol: {hold_time: 0.5, settle_time: 0.5, cap_factor: 4}\nsweep: {goals: [{name: a, q: [0.26, -0.04]}]}\n";
+
+// "1x/4" used to be read as 1/4 (std::stoi stops at the x).
+TEST(RunFolder, AShardThatIsNotTwoWholeNumbersIsBadInputAndWritesNothing) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kOne);
+  for (const char* shard : {"1x/4", "1/4x", "/4", "1/", " 1/4", "1/+4", "0x1/4"}) {
+    const auto r = run_limbmpc("run " + quoted(dir / "s.yaml") + " --shard '" + shard + "' --out " + quoted(dir / "out"));
+    EXPECT_EQ(r.exit_code, 2) << shard << "\n" << r.err;
+    EXPECT_NE(r.err.find("--shard takes K/N"), std::string::npos) << shard << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << shard;
+  }
+}
+
 TEST(RunFolder, TwoProcessesStartedAtOnceShareTheTrialsAndRunNoneTwice) {
   TempDir dir;
   write_text(dir / "s.yaml", kShort);
