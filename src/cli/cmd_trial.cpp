@@ -14,6 +14,7 @@
 #include "experiment/scene_source.hpp"
 #include "experiment/config_dump.hpp"
 #include "experiment/replay.hpp"
+#include "experiment/run_folder.hpp"
 #include "experiment/trial.hpp"
 #include "experiment/trial_output.hpp"
 #include "sim/render_video.hpp"
@@ -40,6 +41,7 @@ int run_trial_command(const TrialOptions& opt) {
   overrides.insert(overrides.end(), opt.set.begin(), opt.set.end());
   const experiment::Config config = opt.config.empty() ? experiment::parse_config("", "<defaults>", overrides)
                                                        : experiment::load_config(opt.config, overrides);
+  experiment::check_out_is_a_folder(opt.out);  // before the trial runs, not after
   if (!opt.video.empty()) {
     check_video_output(opt.video, opt.video_settings);
     sim::find_ffmpeg();

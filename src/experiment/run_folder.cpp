@@ -30,6 +30,19 @@ fs::path locks_dir(const fs::path& dir) { return dir / ".locks"; }
 
 }  // namespace
 
+void check_out_is_a_folder(const fs::path& dir) {
+  std::error_code ec;
+  for (fs::path p = dir; !p.empty(); p = p.parent_path()) {
+    const fs::file_status status = fs::status(p, ec);
+    if (fs::exists(status)) {
+      if (!fs::is_directory(status))
+        throw yaml::ConfigError("--out " + dir.string() + ": " + p.string() + " is a file, not a folder; choose another --out");
+      return;
+    }
+    if (p == p.parent_path()) return;
+  }
+}
+
 bool trial_is_done(const fs::path& trial_dir, const std::string& config_hash) {
   const fs::path summary = trial_dir / "summary.json";
   std::error_code ec;
@@ -49,6 +62,7 @@ FileLock lock_report_of(const fs::path& dir) {
 
 RunFolder::RunFolder(fs::path dir, const Sweep& sweep, const FolderOptions& options)
     : dir_(std::move(dir)), scratch_suffix_(host_name() + "-" + std::to_string(getpid())) {
+  check_out_is_a_folder(dir_);
   fs::create_directories(locks_dir(dir_));
   const fs::path lock_file = locks_dir(dir_) / "folder";
   const std::string where = dir_.string();

@@ -15,6 +15,9 @@
 // SIGKILLed process leaves no lock behind. A trial is written into
 // trials/<id>.partial-<host>-<pid>/ and renamed into place when whole.
 //
+// --out must be a folder or not exist: a file there (or above it) is
+// refused as bad input before anything is written.
+//
 // Opening rules: a new or empty folder is created; a folder another live
 // process is running joins that run if the sweep is the same (refused if
 // not); an idle folder that holds a run needs --resume, and --allow-changed
@@ -75,6 +78,10 @@ class RunFolder {
 // True when trials/<id>/summary.json is a finished, uncrashed trial with
 // this config hash (a crashed trial is rerun on resume).
 bool trial_is_done(const std::filesystem::path& trial_dir, const std::string& config_hash);
+
+// --out must be a folder or not exist yet: throws yaml::ConfigError (bad
+// input, nothing written) when it, or a folder above it, is a file.
+void check_out_is_a_folder(const std::filesystem::path& dir);
 
 // A lock file in `dir`/.locks (for the report command, which has no RunFolder).
 FileLock lock_report_of(const std::filesystem::path& dir);

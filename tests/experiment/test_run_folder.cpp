@@ -66,6 +66,27 @@ TEST(RunFolder, AShardThatIsNotTwoWholeNumbersIsBadInputAndWritesNothing) {
   }
 }
 
+// --out naming a file used to end in a raw filesystem error and exit 1.
+TEST(RunFolder, AnOutThatIsAFileIsBadInputAndWritesNothing) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kOne);
+  write_text(dir / "taken", "mine\n");
+  for (const fs::path& out : {dir / "taken", dir / "taken" / "sub"}) {
+    const auto r = run_limbmpc("run " + quoted(dir / "s.yaml") + " --out " + quoted(out));
+    EXPECT_EQ(r.exit_code, 2) << out << "\n" << r.err;
+    EXPECT_NE(r.err.find("--out " + out.string() + ": " + (dir / "taken").string() + " is a file, not a folder"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(read_text(dir / "taken"), "mine\n");
+  }
+  // `limbmpc trial` refuses it before the trial runs, not after.
+  const auto trial = run_limbmpc("trial --set protocol.hold_time=0.5 --out " + quoted(dir / "taken"));
+  EXPECT_EQ(trial.exit_code, 2) << trial.err;
+  EXPECT_NE(trial.err.find((dir / "taken").string() + " is a file, not a folder"), std::string::npos) << trial.err;
+  EXPECT_EQ(read_text(dir / "taken"), "mine\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 2);  // s.yaml, taken
+}
+
 TEST(RunFolder, TwoProcessesStartedAtOnceShareTheTrialsAndRunNoneTwice) {
   TempDir dir;
   write_text(dir / "s.yaml", kShort);
