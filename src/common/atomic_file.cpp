@@ -14,6 +14,15 @@ namespace {
   throw std::runtime_error(what + " " + path.string() + ": " + std::strerror(errno));
 }
 
+// "<host>-<pid>": a pid alone is unique on one host only, and cluster runs
+// share a folder over NFS or Lustre between hosts.
+std::string temporary_suffix() {
+  char host[256] = "unknown";
+  if (::gethostname(host, sizeof host - 1) != 0) std::strcpy(host, "unknown");
+  host[sizeof host - 1] = '\0';
+  return std::string(host) + "-" + std::to_string(::getpid());
+}
+
 }  // namespace
 
 void sync_directory(const std::filesystem::path& dir) {
@@ -25,7 +34,7 @@ void sync_directory(const std::filesystem::path& dir) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+  const std::filesystem::path tmp = path.string() + ".tmp" + temporary_suffix();
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("cannot write", tmp);
   std::size_t done = 0;

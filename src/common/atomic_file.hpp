@@ -1,5 +1,6 @@
 // Files that are either whole or absent: written to a temporary name in the
-// same folder, flushed to disk (fsync) and renamed over the target, then the
+// same folder (<name>.tmp<host>-<pid>, unique across the hosts of a cluster
+// that share the folder), flushed to disk (fsync) and renamed over the target, then the
 // folder itself is synced so that the rename survives a power cut.
 #pragma once
 

@@ -2,6 +2,23 @@
 // holder closes the file or dies, SIGKILL included, so a lock can never be
 // left behind by a crashed process. Locks from two open() calls conflict
 // even within one process.
+//
+// Shared file systems (cluster runs share a run folder between hosts):
+// - NFS: the Linux client (2.6.12 and later) emulates flock() with a
+//   whole-file POSIX byte-range lock held by the server's lock manager
+//   (NLM for NFSv3, the protocol itself for NFSv4), so locks do conflict
+//   between hosts. They also conflict with fcntl() locks on the same file,
+//   and a host that crashes holds its locks until the server notices (the
+//   NFSv4 lease, 90 s by default; NLM at the client's reboot), not at once.
+//   Mounted with `nolock` or `local_lock=flock|all`, locks are local to one
+//   host and protect nothing between hosts.
+// - Lustre: flock() is coherent between clients only when mounted with
+//   `-o flock`; `-o localflock` makes it local to one node; with neither
+//   (`noflock`, the default) flock() fails with ENOSYS, which is an error
+//   here ("cannot lock ...").
+// Run shards of one sweep on several hosts only where locks are coherent
+// between them; otherwise give each host its own --out and merge them with
+// `limbmpc report`.
 #pragma once
 
 #include <filesystem>
@@ -19,8 +36,10 @@ class FileLock {
   static std::optional<FileLock> try_lock(const std::filesystem::path& path, Mode mode);
   static FileLock lock(const std::filesystem::path& path, Mode mode);
 
-  // Converts the held lock (waits; not atomic: another holder may come
-  // between).
+  // Converts the held lock (waits). Not atomic: flock drops the old lock
+  // before it takes the new one, so another process may take a lock in
+  // between. Callers that need no gap serialise with a second lock
+  // (RunFolder holds .locks/open around it).
   void relock(Mode mode);
 
   FileLock(FileLock&& other) noexcept;

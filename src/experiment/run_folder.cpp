@@ -65,6 +65,12 @@ RunFolder::RunFolder(fs::path dir, const Sweep& sweep, const FolderOptions& opti
   check_out_is_a_folder(dir_);
   fs::create_directories(locks_dir(dir_));
   const fs::path lock_file = locks_dir(dir_) / "folder";
+  // Opening is one process at a time: the gate is held from before the
+  // exclusive try until the shared lock is held. flock converts exclusive to
+  // shared by dropping one and taking the other, and without the gate a
+  // --resume --allow-changed could take the exclusive lock in between and
+  // rewrite config.yaml under this (then live) run.
+  const FileLock gate = FileLock::lock(locks_dir(dir_) / "open", FileLock::Mode::exclusive);
   const std::string where = dir_.string();
   auto read_hash = [&]() -> std::string {
     try {
@@ -99,8 +105,8 @@ RunFolder::RunFolder(fs::path dir, const Sweep& sweep, const FolderOptions& opti
     alone->relock(FileLock::Mode::shared);
     folder_lock_ = std::move(alone);
   } else {
-    // Another process is live here (or creating the folder right now: wait
-    // for it). Join its run if it is the same sweep.
+    // Another process is live here (one still opening holds the gate, so
+    // it has its shared lock by now). Join its run if it is the same sweep.
     folder_lock_ = FileLock::lock(lock_file, FileLock::Mode::shared);
     const std::string old_hash = read_hash();
     if (old_hash != sweep.hash)

@@ -5,7 +5,8 @@
 //   <run>/provenance.yaml    the last process's build, host and times
 //   <run>/processes/         one provenance file per process that ran here
 //   <run>/trials/<id>/       finished trials (published by rename)
-//   <run>/.locks/            lock files (flock): the folder's and one per trial
+//   <run>/.locks/            lock files (flock): the folder's, the opening
+//                            gate (open) and one per trial
 //
 // Every process running in the folder holds a shared lock on it for its
 // whole run, so a newcomer can tell whether anyone is live. Before a trial
@@ -14,6 +15,15 @@
 // shards of one sweep in one folder) never run a trial twice, and a
 // SIGKILLed process leaves no lock behind. A trial is written into
 // trials/<id>.partial-<host>-<pid>/ and renamed into place when whole.
+//
+// Opening is serialised by an exclusive lock on .locks/open, held from
+// before the folder lock is tried until this process holds its shared
+// lock: converting exclusive to shared is not atomic with flock, and
+// without the gate a --resume --allow-changed could take the exclusive lock
+// in that gap and rewrite config.yaml under a live run. Locks and temporary
+// names (.tmp<host>-<pid>, .partial-<host>-<pid>) are meant for a folder
+// shared between the hosts of a cluster; what flock means on NFS and
+// Lustre is in common/file_lock.hpp.
 //
 // --out must be a folder or not exist: a file there (or above it) is
 // refused as bad input before anything is written.

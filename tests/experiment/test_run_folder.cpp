@@ -3,12 +3,19 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <iterator>
 #include <regex>
 #include <sstream>
+#include <thread>
 
+#include <unistd.h>
+
+#include "common/atomic_file.hpp"
+#include "common/file_lock.hpp"
 #include "common/json.hpp"
 #include "support/run_command.hpp"
 
@@ -53,6 +60,59 @@ int csv_rows(const fs::path& csv) {
 
 // One short trial.
 const char* kOne = "protocol: {hold_time: 0.5, settle_time: 0.5, cap_factor: 4}\nsweep: {goals: [{name: a, q: [0.26, -0.04]}]}\n";
+
+// The window of an opening process between its exclusive lock (deciding,
+// writing config.yaml) and its shared one (running): flock converts by
+// dropping one lock and taking the other, and a --resume --allow-changed
+// that came in between rewrote config.yaml under the live run. Opening is
+// serialised by .locks/open, held until the shared lock is; this test holds
+// it as a process in that window would.
+TEST(RunFolder, AnOpeningProcessBetweenItsLocksIsNotOvertaken) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kOne);
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_limbmpc("run " + quoted(dir / "s.yaml") + " --out " + quoted(out)).exit_code, 0);
+  const std::string config = read_text(out / "config.yaml");
+  write_text(dir / "changed.yaml", std::string(kOne).replace(std::string(kOne).find("0.26"), 4, "0.27"));
+
+  std::optional<FileLock> gate = FileLock::lock(out / ".locks" / "open", FileLock::Mode::exclusive);
+  testing::CommandResult rival;
+  std::thread t([&] {
+    rival = run_limbmpc("run " + quoted(dir / "changed.yaml") + " --resume --allow-changed --out " + quoted(out));
+  });
+  bool rewritten = false;
+  for (int k = 0; k < 30 && !rewritten; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    rewritten = read_text(out / "config.yaml") != config;
+  }
+  EXPECT_FALSE(rewritten) << "config.yaml was rewritten while another process was opening the folder";
+  // The opener now holds its shared lock, and lets the next one in.
+  const FileLock running = FileLock::lock(out / ".locks" / "folder", FileLock::Mode::shared);
+  gate.reset();
+  t.join();
+  EXPECT_EQ(rival.exit_code, 2) << rival.err;
+  EXPECT_NE(rival.err.find("another limbmpc process is running a different sweep here"), std::string::npos)
+      << rival.err;
+  EXPECT_EQ(read_text(out / "config.yaml"), config);
+}
+
+// Temporary names carry the host as well as the pid: processes on two
+// hosts of a cluster sharing the folder can have one pid.
+TEST(AtomicFile, ATemporaryNameOfTheSamePidOnAnotherHostDoesNotCollide) {
+  TempDir dir;
+  const fs::path target = dir / "config.yaml";
+  // What "<target>.tmp<pid>" of another host's process would look like to
+  // us (a folder, so that opening it for writing fails).
+  fs::create_directories(target.string() + ".tmp" + std::to_string(::getpid()));
+  write_file_atomically(target, "a: 1\n");
+  EXPECT_EQ(read_text(target), "a: 1\n");
+  char host[256] = "";
+  ASSERT_EQ(gethostname(host, sizeof host - 1), 0);
+  int temporaries = 0;
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    if (e.path().filename().string().find(".tmp") != std::string::npos) ++temporaries;
+  EXPECT_EQ(temporaries, 1);  // only the other one's
+}
 
 // "1x/4" used to be read as 1/4 (std::stoi stops at the x).
 TEST(RunFolder, AShardThatIsNotTwoWholeNumbersIsBadInputAndWritesNothing) {
