@@ -54,11 +54,21 @@ std::string goal_label(double thigh, double shank) {
 
 constexpr std::size_t kMaxTrialIdLength = 200;
 
+// Names become trial ids, and ids become folder and lock file names
+// (trials/<id>, .locks/<id>.lock): letters, digits, _ . - + only (no '/',
+// no NUL), not empty and not starting with '.' (so never "." or "..", and
+// never hidden).
 bool valid_id_part(const std::string& s) {
-  if (s.empty()) return false;
+  if (s.empty() || s.front() == '.') return false;
   for (char c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' || c == '+')) return false;
   return true;
+}
+
+std::string not_a_file_name(const std::string& name) {
+  std::string shown;
+  for (char c : name) shown += c == '\0' ? std::string("\\0") : std::string(1, c);
+  return "'" + shown + "' is not a plain file name: use letters, digits, _ . - + only, not starting with '.'";
 }
 
 std::vector<Goal> read_goals(Reader& sweep) {
@@ -80,10 +90,11 @@ std::vector<Goal> read_goals(Reader& sweep) {
       if (list[i].IsMap()) {
         Reader item(list[i], sweep.file(), sweep.key_path(key));
         item.read("name", g.name);
+        const bool named = item.has("name");
         item.read("q", q, 2, Range{-3.2, 3.2});
         item.done();
         if (q.size() != 2) item.fail("q", "is required: [thigh, shank]");
-        if (!g.name.empty() && !valid_id_part(g.name)) item.fail("name", "use letters, digits, _ . - + only");
+        if (named && !valid_id_part(g.name)) item.fail("name", not_a_file_name(g.name));
       } else {
         // A bare [thigh, shank]: read it through a one-key mapping so that the
         // strict reader checks it and names it sweep.goals[i] with its line.
@@ -127,7 +138,7 @@ std::vector<VariationSet> read_variations(Reader& sweep) {
     const int set_index = static_cast<int>(sets.size());
     VariationSet set;
     s.read("name", set.name);
-    if (!valid_id_part(set.name)) s.fail("name", "every variation set needs a name of letters, digits, _ . - +");
+    if (!valid_id_part(set.name)) s.fail("name", "every variation set needs a name: " + not_a_file_name(set.name));
     if (!set_names.insert(set.name).second || set.name == "goal" || set.name == "none")
       s.fail("name", "'" + set.name + "' is used twice or reserved");
     std::set<std::string> option_names;
@@ -137,7 +148,7 @@ std::vector<VariationSet> read_variations(Reader& sweep) {
       opt.option_index = static_cast<int>(set.options.size());
       opt.set = o.key_path("set");
       o.read("name", opt.name);
-      if (!valid_id_part(opt.name)) o.fail("name", "every option needs a name of letters, digits, _ . - +");
+      if (!valid_id_part(opt.name)) o.fail("name", "every option needs a name: " + not_a_file_name(opt.name));
       if (!option_names.insert(opt.name).second) o.fail("name", "'" + opt.name + "' is used twice in this set");
       const YAML::Node overrides = o.raw("set");
       if (overrides.IsDefined() && !overrides.IsNull()) {
@@ -301,6 +312,8 @@ Sweep expand_sweep_text(const std::string& text, const std::string& name, const 
                                 "' occurs twice (names joined by '-')");
       // An id names folders and lock files (with a scratch suffix of up to
       // 50 characters): keep it well inside the file system's 255 bytes.
+      if (!valid_id_part(t.id))  // its parts are checked; this is the last word before it names a folder
+        throw yaml::ConfigError(yaml::location(sweep.node(), name) + ": sweep: trial id " + not_a_file_name(t.id));
       if (t.id.size() > kMaxTrialIdLength)
         throw yaml::ConfigError(name + ": sweep: trial id '" + t.id.substr(0, 40) + "...' has " + std::to_string(t.id.size()) +
                                 " characters, more than " + std::to_string(kMaxTrialIdLength) + ": shorten the goal or option names");

@@ -146,6 +146,38 @@ TEST(Sweep, GoalGridKeepsOnlyGoalsThatDoNotHyperextend) {
   for (std::size_t i = 0; i < moved.trials.size(); ++i) EXPECT_EQ(moved.trials[i].index, static_cast<int>(i));
 }
 
+// Names become folder and lock file names (trials/<id>, .locks/<id>.lock):
+// "." and ".." passed the character check, and the run then renamed a
+// scratch folder onto trials/.. . Every name is refused at its position.
+TEST(Sweep, NamesThatAreNotPlainFileNamesAreRefusedWithTheirPosition) {
+  const auto error = [](const std::string& text) {
+    try {
+      expand_sweep_text(text, "n.yaml", {});
+    } catch (const yaml::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error("sweep:\n  goals: [{name: '..', q: [0.3, 0.1]}]\n"),
+            "n.yaml:2:18: sweep.goals[0].name: '..' is not a plain file name: use letters, digits, _ . - + only, "
+            "not starting with '.'");
+  EXPECT_EQ(error("sweep:\n  goals: [{name: ., q: [0.3, 0.1]}]\n"),
+            "n.yaml:2:18: sweep.goals[0].name: '.' is not a plain file name: use letters, digits, _ . - + only, "
+            "not starting with '.'");
+  EXPECT_EQ(error("sweep:\n  goals: [{name: .hidden, q: [0.3, 0.1]}]\n").substr(0, 35), "n.yaml:2:18: sweep.goals[0].name: ");
+  EXPECT_EQ(error("sweep:\n  goals: [{name: '', q: [0.3, 0.1]}]\n").substr(0, 35), "n.yaml:2:18: sweep.goals[0].name: ");
+  EXPECT_EQ(error("sweep:\n  goals: [{name: a/b, q: [0.3, 0.1]}]\n").substr(0, 35), "n.yaml:2:18: sweep.goals[0].name: ");
+  EXPECT_EQ(error("sweep:\n  goals: [{name: \"a\\0b\", q: [0.3, 0.1]}]\n").substr(0, 35),
+            "n.yaml:2:18: sweep.goals[0].name: ");
+  EXPECT_EQ(error("sweep:\n  variations:\n    - name: k\n      options: [{name: '..'}]\n").substr(0, 50),
+            "n.yaml:4:24: sweep.variations[0].options[0].name: ");
+  EXPECT_EQ(error("sweep:\n  variations:\n    - name: '.'\n      options: [{name: a}]\n").substr(0, 35),
+            "n.yaml:3:13: sweep.variations[0].name: ");
+  // Dots inside a name are fine.
+  EXPECT_EQ(error("sweep:\n  goals: [{name: a..b, q: [0.3, 0.1]}]\n  variations: [{name: k, options: [{name: x.}]}]\n"),
+            "accepted");
+}
+
 TEST(Sweep, BrokenSweepsNameFileLineAndKey) {
   struct Case {
     const char* text;
