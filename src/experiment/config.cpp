@@ -90,6 +90,44 @@ void read_paddles(Reader& top, const LegConfig& leg, std::vector<PaddleConfig>& 
 
 const std::vector<std::string> kPassiveNames = {"none", "riener_edrich", "andersen"};
 
+// The paddle's spring and damper are applied as forces (qfrc_applied), so
+// MuJoCo's semi-implicit Euler integrates them explicitly: for a mass m on
+// a spring k and damper c with timestep h,
+//   v' = v + h (-k x - c v) / m,  x' = x + h v'
+// has the matrix [[1 - k h^2/m, 1 - c h/m], [-k h^2/m, 1 - c h/m]] in
+// (x, h v): trace 2 - (k h^2 + c h)/m, determinant 1 - c h/m, and the Jury
+// conditions give stability iff  k h^2 + 2 c h < 4 m  (c = 0: h < 2/sqrt(k/m)).
+// With a safety factor of 2 on the timestep (the bound holding for 2h),
+// limbmpc asks for  k h^2 + c h <= m.  The free paddle is the worst case:
+// in contact the leg's mass adds to it. m is the paddle's mass, 1 kg in
+// every scene limbmpc ships or generates (models/*.xml, sim/human_scene.cpp).
+constexpr double kPaddleMass = 1.0;  // kg
+
+void check_paddle_stability(const YAML::Node& root, const std::string& file, const Config& config) {
+  const double h = config.scene.timestep, m = kPaddleMass;
+  for (std::size_t i = 0; i < config.paddles.size(); ++i) {
+    const PaddleConfig& p = config.paddles[i];
+    if (p.stiffness * h * h + p.damping * h <= m) continue;
+    const std::string why =
+        "too stiff for the explicit integrator: a " + format_number(m) + " kg paddle with stiffness " +
+        format_number(p.stiffness) + " N/m and damping " + format_number(p.damping) + " N s/m at timestep " +
+        format_number(h) + " s needs k h^2 + c h <= m (stable below 4 m for k h^2 + 2 c h; here " +
+        format_number(p.stiffness * h * h + p.damping * h) + " kg), so stiffness <= " +
+        format_number(std::max(0.0, (m - p.damping * h) / (h * h))) + " N/m here";
+    // Blame what the config set: the paddle's key, else the timestep.
+    const std::string item = "paddles[" + std::to_string(i) + "]";
+    const YAML::Node list = root["paddles"];
+    if (list.IsSequence() && i < list.size() && list[i].IsMap()) {
+      Reader r(list[i], file, item);
+      const bool spring = p.stiffness * h * h >= p.damping * h;
+      if (r.has(spring ? "stiffness" : "damping")) r.fail(spring ? "stiffness" : "damping", why);
+      if (r.has(spring ? "damping" : "stiffness")) r.fail(spring ? "damping" : "stiffness", why);
+    }
+    if (root["scene"].IsMap() && root["scene"]["timestep"].IsDefined()) Reader(root["scene"], file, "scene").fail("timestep", why);
+    throw yaml::ConfigError(file + ": " + item + ": " + why);
+  }
+}
+
 void read_model(Reader r, ModelConfig& model, const HumanConfig& human, const LegConfig& leg) {
   std::string form = limb::to_string(model.gravity_form);
   r.read_choice("gravity_form", form, {"paper_eq20", "energy_gradient"});
@@ -316,6 +354,7 @@ Config read_config(const YAML::Node& root, const std::string& name, bool check_m
   read_human(top.map("human"), config.human, config.scene);
   read_leg(top.map("leg"), config.leg, config.human, config.limb);
   read_paddles(top, config.leg, config.paddles);
+  check_paddle_stability(root, name, config);
   read_model(top.map("model"), config.model, config.human, config.leg);
   top.done();
   // The passive models are of the leg's hip, knee and ankle: a limb without
