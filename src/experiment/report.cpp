@@ -70,6 +70,7 @@ struct Found {
   Json summary;
   double wall_seconds = NAN, physics_seconds = NAN;
   long physics_steps = 0;
+  std::string timing_error;  // wall_time.json is there but unreadable ("" otherwise)
 };
 
 struct StaleFolder {
@@ -115,13 +116,22 @@ void collect(const fs::path& dir, const Manifest& manifest, std::map<int, Found>
     }
     Found f;
     f.summary = std::move(s);
-    try {
-      const Json w = read_json_file(folder / "wall_time.json");
-      f.wall_seconds = json_to_double(w.value("wall_seconds", Json()), "wall_seconds");
-      f.physics_seconds = json_to_double(w.value("physics_seconds", Json()), "physics_seconds");
-      f.physics_steps = w.value("physics_steps", 0L);
-    } catch (const std::exception&) {
-      // No timing (a trial written by `limbmpc trial`, say): the CSV cell stays empty.
+    // No timing file (a trial written by `limbmpc trial`, say): the CSV
+    // cells stay empty. One that is there but cannot be read is reported.
+    const fs::path wall = folder / "wall_time.json";
+    std::error_code ec;
+    if (fs::exists(wall, ec)) {
+      try {
+        const Json w = read_json_file(wall);
+        f.wall_seconds = json_to_double(w.value("wall_seconds", Json()), "wall_seconds");
+        f.physics_seconds = json_to_double(w.value("physics_seconds", Json()), "physics_seconds");
+        f.physics_steps = w.value("physics_steps", 0L);
+      } catch (const std::exception& e) {
+        f.wall_seconds = f.physics_seconds = NAN;
+        f.physics_steps = 0;
+        f.timing_error = e.what();
+        if (f.timing_error.find(wall.string()) == std::string::npos) f.timing_error = wall.string() + ": " + f.timing_error;
+      }
     }
     found.emplace(index, std::move(f));
   }
@@ -231,6 +241,7 @@ ReportResult write_report(const std::vector<fs::path>& dirs, const fs::path& out
   // it (the MPC, sensing, bookkeeping and writing the files).
   timing << "index,id,wall_seconds,physics_seconds,physics_steps,us_per_step,overhead\n";
   std::set<std::string> commits;
+  std::vector<std::string> unreadable_timing;
   for (const TrialIdentity& t : manifest.trials) {
     const auto it = found.find(t.index);
     if (it == found.end()) {
@@ -252,6 +263,7 @@ ReportResult write_report(const std::vector<fs::path>& dirs, const fs::path& out
     for (const std::string& c : columns) csv << ',' << csv_value(s.contains(c) ? s[c] : Json());
     csv << '\n';
     const Found& f = it->second;
+    if (!f.timing_error.empty()) unreadable_timing.push_back(f.timing_error);
     timing << t.index << ',' << csv_field(t.id) << ',' << format_number(f.wall_seconds) << ','
            << format_number(f.physics_seconds) << ',' << f.physics_steps << ','
            << format_number(f.physics_steps > 0 ? 1e6 * f.physics_seconds / f.physics_steps : NAN) << ','
@@ -282,6 +294,7 @@ ReportResult write_report(const std::vector<fs::path>& dirs, const fs::path& out
   r["stale_folders"] = result.stale;
   r["commits"] = result.commits;
   r["mixed_commits"] = result.mixed_commits();
+  if (!unreadable_timing.empty()) r["unreadable_wall_times"] = unreadable_timing;  // only then: older reports stay as they were
   write_file_atomically(out / "report.json", json_text(r));
 
   result.grouped = std::any_of(manifest.trials.begin(), manifest.trials.end(),
@@ -291,6 +304,8 @@ ReportResult write_report(const std::vector<fs::path>& dirs, const fs::path& out
   if (!stale.empty())
     std::cerr << "limbmpc report: " << stale.size() << " stale trial folder(s) left out of the tables (see "
               << (out / "stale.csv").string() << ")\n";
+  for (const std::string& e : unreadable_timing)
+    std::cerr << "limbmpc report: WARNING: unreadable wall time (its timing.csv row is empty): " << e << "\n";
   if (result.mixed_commits()) {
     std::cerr << "limbmpc report: WARNING: the rows come from " << result.commits.size() << " builds:";
     for (const auto& c : result.commits) std::cerr << ' ' << c;

@@ -147,6 +147,29 @@ TEST(RunFolder, AnOutThatIsAFileIsBadInputAndWritesNothing) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 2);  // s.yaml, taken
 }
 
+// A missing wall_time.json leaves the timing cell empty (a trial written by
+// `limbmpc trial`); one that is there but unreadable is an error to report.
+TEST(RunFolder, AnUnreadableWallTimeIsReportedNotSwallowed) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kOne);
+  ASSERT_EQ(run_limbmpc("run " + quoted(dir / "s.yaml") + " --out " + quoted(dir / "out")).exit_code, 0);
+  const fs::path wall = dir / "out" / "trials" / "a" / "wall_time.json";
+  ASSERT_TRUE(fs::exists(wall));
+  const auto clean = run_limbmpc("report " + quoted(dir / "out"));
+  EXPECT_EQ(clean.exit_code, 0) << clean.err;
+  EXPECT_EQ(clean.err.find("wall_time.json"), std::string::npos) << clean.err;
+  write_text(wall, "{\"wall_seconds\": ");
+  const auto broken = run_limbmpc("report " + quoted(dir / "out"));
+  EXPECT_EQ(broken.exit_code, 0) << broken.err;  // the tables do not need it
+  EXPECT_NE(broken.err.find(wall.string()), std::string::npos) << broken.err;
+  const Json report = read_json_file(dir / "out" / "report.json");
+  ASSERT_TRUE(report.contains("unreadable_wall_times")) << report.dump();
+  EXPECT_EQ(report["unreadable_wall_times"].size(), 1u);
+  fs::remove(wall);
+  const auto missing = run_limbmpc("report " + quoted(dir / "out"));
+  EXPECT_EQ(missing.err.find("wall_time.json"), std::string::npos) << missing.err;
+}
+
 TEST(RunFolder, TwoProcessesStartedAtOnceShareTheTrialsAndRunNoneTwice) {
   TempDir dir;
   write_text(dir / "s.yaml", kShort);
