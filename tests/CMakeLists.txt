@@ -125,9 +125,10 @@ else()
   set_tests_properties(SlurmCluster.JobArrayEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
 
-# The CI smoke sweep through `limbmpc run`.
+# The CI smoke sweep through `limbmpc run`: its files, and every trial a success.
 add_test(NAME SmokeSweep.RunsThroughLimbmpcRun
-         COMMAND bash -c "rm -rf smoke_run && '$<TARGET_FILE:limbmpc>' run '${CMAKE_SOURCE_DIR}/configs/smoke_sweep.yaml' --out smoke_run && test -f smoke_run/table.md && test $(wc -l < smoke_run/summary.csv) -eq 5")
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/smoke/test_smoke_sweep.sh $<TARGET_FILE:limbmpc>
+                 ${CMAKE_SOURCE_DIR}/configs/smoke_sweep.yaml smoke_run)
 
 # An installed (and then moved) binary reads the installed scene, not the source tree's.
 add_test(NAME Install.BinaryFindsItsInstalledModels
