@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace limbmpc::qp {
@@ -47,6 +48,7 @@ void ActiveSetSolver::prepare(const Problem& p) {
   const int constraints = m_ + n_;
   if (static_cast<int>(kind_.size()) != constraints) kind_.resize(constraints);
   if (active_.capacity() < static_cast<std::size_t>(n_)) active_.reserve(n_);
+  if (guess_.capacity() < static_cast<std::size_t>(n_)) guess_.reserve(n_);
 
   // Jacobi scaling; a zero diagonal (semidefinite H) keeps its variable's scale.
   scale_.resize(n_);
@@ -356,7 +358,9 @@ Status ActiveSetSolver::solve_strict(const Eigen::VectorXd& g, const ActiveSet* 
         curvature = free_norm * free_norm;  // z'n_p
         t_primal = -s_p / curvature;
       }
-      const double t = std::min(t_dual, t_primal);
+      // Never backwards: a multiplier or slack that rounding left just past
+      // zero gives a negative ratio.
+      const double t = std::max(0.0, std::min(t_dual, t_primal));
       if (!std::isfinite(t)) return Status::infeasible;
 
       for (int i = 0; i < q_; ++i) u_[i] -= t * rvec_[i];
@@ -383,49 +387,73 @@ Status ActiveSetSolver::solve_strict(const Eigen::VectorXd& g, const ActiveSet* 
 }
 
 Status ActiveSetSolver::solve_semidefinite(const ActiveSet* warm) {
-  // Only reached when Cholesky fails, so the eigenvalues' cost is no concern.
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(h_, Eigen::EigenvaluesOnly);
+  // Only reached when Cholesky fails. The eigenvalue solver and every
+  // vector below are members: a repeated solve of one size allocates nothing.
+  eigen_.compute(h_, Eigen::EigenvaluesOnly);
   const double largest = std::max(1.0, h_.diagonal().cwiseAbs().maxCoeff());
-  if (eigen.info() != Eigen::Success || eigen.eigenvalues().minCoeff() < -1e-10 * largest)
+  if (eigen_.info() != Eigen::Success || eigen_.eigenvalues().minCoeff() < -1e-10 * largest)
     return Status::non_convex;
 
   const double rho = options_.proximal_weight * largest;
-  Eigen::MatrixXd regularised = h_;
-  regularised.diagonal().array() += rho;
-  if (!factorise(regularised)) return Status::failed;
+  h_reg_ = h_;
+  h_reg_.diagonal().array() += rho;
+  if (!factorise(h_reg_)) return Status::failed;
 
-  ActiveSet guess = warm != nullptr ? *warm : ActiveSet{};
+  guess_.clear();
+  if (warm != nullptr) guess_.insert(guess_.end(), warm->begin(), warm->end());
   x_prev_.setZero(n_);
+  direction_.resize(n_);
+  hd_.resize(n_);
   double last_step = kInf;
   int stalls = 0;
   // Rounds have their own counter and cap; each inner solve has max_iterations.
   for (proximal_iterations_ = 0; proximal_iterations_ < options_.max_proximal_iterations;) {
     ++proximal_iterations_;
     g_prox_ = g_ - rho * x_prev_;
-    const Status status = solve_strict(g_prox_, &guess);
+    const Status status = solve_strict(g_prox_, &guess_);
     if (status != Status::optimal) return status;
-    const double step = (x_ - x_prev_).lpNorm<Eigen::Infinity>();
-    const double size = std::max(1.0, x_.lpNorm<Eigen::Infinity>());
+    direction_ = x_ - x_prev_;
+    const double step = direction_.lpNorm<Eigen::Infinity>();
+    // Relative to x itself: a floor of 1 ended a problem of tiny scale at
+    // its first round, far from its solution.
+    const double size = std::max(x_.lpNorm<Eigen::Infinity>(), x_prev_.lpNorm<Eigen::Infinity>());
     if (step <= options_.proximal_tolerance * size) return Status::optimal;
-    // Unbounded: equal steps along a direction of zero curvature that lowers the objective.
-    const Eigen::VectorXd direction = x_ - x_prev_;
-    if (step >= 0.99 * last_step && (h_ * direction).lpNorm<Eigen::Infinity>() <= 1e-9 * largest * step &&
-        g_.dot(direction) < 0.0) {
+    // Unbounded: equal steps along a direction of zero curvature that lowers
+    // the objective, and that no finite constraint side blocks.
+    hd_.noalias() = h_ * direction_;
+    if (step >= 0.99 * last_step && hd_.lpNorm<Eigen::Infinity>() <= 1e-9 * largest * step &&
+        g_.dot(direction_) < 0.0 && !blocked_along(direction_)) {
       if (++stalls >= 3) return Status::unbounded;
     } else {
       stalls = 0;
     }
     last_step = step;
     x_prev_ = x_;
-    guess = current_active_set();
+    copy_active_set(guess_);
   }
   return Status::max_iterations;
 }
 
-ActiveSet ActiveSetSolver::current_active_set() const {
-  ActiveSet s;
-  for (int i = 0; i < q_; ++i) s.push_back({constraint_of(active_[i]), upper_of(active_[i])});
-  return s;
+bool ActiveSetSolver::blocked_along(const Eigen::VectorXd& direction) const {
+  // Scaled rows are unit length, so a'd compares with |d| directly.
+  const double tiny = 1e-12 * direction.lpNorm<Eigen::Infinity>();
+  for (int c = 0; c < m_ + n_; ++c) {
+    if (kind_[c] == Kind::none) continue;
+    double rate;
+    if (c < m_) {
+      rate = 0.0;
+      for (int j = 0; j < n_; ++j) rate += a_(c, j) * direction[j];
+    } else {
+      rate = direction[c - m_];
+    }
+    if ((rate > tiny && std::isfinite(upper_[c])) || (rate < -tiny && std::isfinite(lower_[c]))) return true;
+  }
+  return false;
+}
+
+void ActiveSetSolver::copy_active_set(ActiveSet& out) const {
+  out.clear();
+  for (int i = 0; i < q_; ++i) out.push_back({constraint_of(active_[i]), upper_of(active_[i])});
 }
 
 void ActiveSetSolver::write_result(const Problem& p, Status status, Result& out) const {
@@ -480,6 +508,22 @@ void ActiveSetSolver::solve(const Problem& problem, Result& out, const ActiveSet
   if (factorise(h_)) status = solve_strict(g_, warm);
   else status = solve_semidefinite(warm);
   write_result(problem, status, out);
+  if (status == Status::optimal) check_kkt(problem, out);
+}
+
+void ActiveSetSolver::check_kkt(const Problem& problem, Result& out) {
+  // Stationarity and the multipliers' signs relative to the problem's own
+  // gradient (a floor of 1 would pass anything of a tiny problem);
+  // feasibility as the solver's feasibility_tolerance means it.
+  const KktResiduals k =
+      kkt_residuals(problem, out.x, out.y, out.y_bounds, kkt_, std::numeric_limits<double>::min());
+  if (k.worst() <= options_.kkt_tolerance) return;  // NaN fails too
+  out.status = Status::failed;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "KKT check failed (tolerance %.3g): stationarity %.3g, primal %.3g, dual %.3g, complementarity %.3g",
+                options_.kkt_tolerance, k.stationarity, k.primal, k.dual, k.complementarity);
+  out.message = text;
 }
 
 }  // namespace limbmpc::qp

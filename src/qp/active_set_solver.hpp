@@ -12,6 +12,9 @@
 // x and the multipliers are recomputed from it at the end so that no drift
 // from incremental updates remains.
 //
+// Step lengths are never negative: a multiplier that rounding left a hair
+// below zero would otherwise give a step backwards.
+//
 // A linearly dependent candidate (||J2'n|| <= dependency_tolerance ||J'n||)
 // takes a pure dual step; if no active multiplier limits that step the
 // problem is infeasible. Ties are broken by lowest constraint index, so
@@ -27,20 +30,34 @@
 //   min 1/2 x'(H + rho I)x + (g - rho x_k)'x
 // repeatedly, each solve warm-started from the last active set, until x
 // stops moving (x_k converges to a solution of the original problem);
-// rho = proximal_weight on the unit scaled diagonal.
+// rho = proximal_weight on the unit scaled diagonal. "Stops moving" is
+// relative to x itself (no floor of 1, which stopped a tiny problem at its
+// first round). The problem is unbounded only when the rounds take equal
+// steps along a direction of zero curvature that lowers the objective and
+// that no finite constraint side blocks (a far bound is not "unbounded").
+// The loop allocates nothing once the workspace is sized.
+//
+// Every answer called optimal is checked: the KKT residuals of the original
+// problem (qp/kkt.hpp; stationarity and dual sign relative to the problem's
+// own gradient, feasibility as feasibility_tolerance means it) must be at
+// most kkt_tolerance, else the status is failed with the residuals in
+// Result::message.
 //
 // Iterations. One iteration is one pass of the dual active-set loop (a
 // constraint added, or a dependent/blocking one dropped). max_iterations caps
 // each inner solve: a strictly convex problem is one solve; with semidefinite
 // H every proximal round is one, and the rounds have their own cap,
-// max_proximal_iterations (either cap gives Status::max_iterations).
+// max_proximal_iterations (either cap gives Status::max_iterations, with x
+// the last iterate: not an answer; the MPC falls back to NLopt).
 // Result::iterations is the total over all inner solves,
 // Result::proximal_iterations the number of rounds (0 when H is definite).
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <vector>
 
+#include "qp/kkt.hpp"
 #include "qp/problem.hpp"
 #include "qp/result.hpp"
 #include "qp/solver.hpp"
@@ -54,6 +71,7 @@ struct ActiveSetOptions {
   double proximal_weight = 1e-6;
   int max_proximal_iterations = 2000;    // proximal rounds (semidefinite H only)
   double proximal_tolerance = 1e-14;     // relative change of x that ends the outer loop
+  double kkt_tolerance = 1e-6;           // the final check of an optimal answer (kkt_residuals' worst)
 };
 
 class ActiveSetSolver final : public QpSolver {
@@ -95,7 +113,9 @@ class ActiveSetSolver final : public QpSolver {
   void add_constraint(int k);  // uses d_
   void drop_constraint(int position);
   void solve_from_factorisation(const Eigen::VectorXd& g);
-  ActiveSet current_active_set() const;
+  void copy_active_set(ActiveSet& out) const;
+  bool blocked_along(const Eigen::VectorXd& direction) const;  // a finite side stops the ray x + t d
+  void check_kkt(const Problem& problem, Result& out);
 
   enum class Kind : unsigned char { none, inequality, equality };
 
@@ -114,7 +134,12 @@ class ActiveSetSolver final : public QpSolver {
   const char* trivially_infeasible_ = nullptr;  // why, when no x can be feasible
   // Factorisation and iterate.
   Eigen::MatrixXd chol_, j0_, j_, r_;
-  Eigen::VectorXd x_, ax_, d_, z_, rvec_, u_, w_, work_, g_prox_, x_prev_;
+  Eigen::VectorXd x_, ax_, d_, z_, rvec_, u_, w_, work_, g_prox_, x_prev_, direction_, hd_;
+  // Semidefinite path and the final check, kept so that repeated solves do not allocate.
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;
+  Eigen::MatrixXd h_reg_;
+  ActiveSet guess_;
+  KktWorkspace kkt_;
   std::vector<int> active_;  // half-constraint ids, in factorisation order
   std::vector<char> is_active_;  // per constraint
   int q_ = 0;

@@ -31,16 +31,28 @@ void check(double v, double lo, double hi, double y, double row_scale, double y_
 
 KktResiduals kkt_residuals(const Problem& p, const Eigen::VectorXd& x, const Eigen::VectorXd& y,
                            const Eigen::VectorXd& y_bounds) {
-  KktResiduals r;
-  const Eigen::VectorXd hx = p.H * x;
-  const Eigen::VectorXd aty = p.rows() > 0 ? Eigen::VectorXd(p.A.transpose() * y)
-                                           : Eigen::VectorXd::Zero(x.size());
-  const Eigen::VectorXd grad = hx + p.g + aty + y_bounds;
-  const double term_scale = std::max({1.0, hx.lpNorm<Eigen::Infinity>(), p.g.lpNorm<Eigen::Infinity>(),
-                                      aty.lpNorm<Eigen::Infinity>(), y_bounds.lpNorm<Eigen::Infinity>()});
-  r.stationarity = grad.lpNorm<Eigen::Infinity>() / term_scale;
+  KktWorkspace work;
+  return kkt_residuals(p, x, y, y_bounds, work);
+}
 
-  const double y_scale = std::max({1.0, y.size() > 0 ? y.lpNorm<Eigen::Infinity>() : 0.0,
+KktResiduals kkt_residuals(const Problem& p, const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                           const Eigen::VectorXd& y_bounds, KktWorkspace& work, double floor) {
+  KktResiduals r;
+  Eigen::VectorXd& hx = work.hx;
+  Eigen::VectorXd& aty = work.aty;
+  Eigen::VectorXd& grad = work.grad;
+  hx.resize(x.size());
+  aty.resize(x.size());
+  grad.resize(x.size());
+  hx.noalias() = p.H * x;
+  if (p.rows() > 0) aty.noalias() = p.A.transpose() * y;
+  else aty.setZero();
+  grad = hx + p.g + aty + y_bounds;
+  const double term_scale = std::max({floor, hx.lpNorm<Eigen::Infinity>(), p.g.lpNorm<Eigen::Infinity>(),
+                                      aty.lpNorm<Eigen::Infinity>(), y_bounds.lpNorm<Eigen::Infinity>()});
+  r.stationarity = term_scale > 0.0 ? grad.lpNorm<Eigen::Infinity>() / term_scale : 0.0;
+
+  const double y_scale = std::max({floor, y.size() > 0 ? y.lpNorm<Eigen::Infinity>() : 0.0,
                                    y_bounds.lpNorm<Eigen::Infinity>()});
   for (int i = 0; i < p.rows(); ++i) {
     const double v = p.A.row(i).dot(x);

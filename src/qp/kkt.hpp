@@ -16,6 +16,17 @@ struct KktResiduals {
 
 KktResiduals kkt_residuals(const Problem& p, const Eigen::VectorXd& x, const Eigen::VectorXd& y,
                            const Eigen::VectorXd& y_bounds);
+
+// The same without allocating once `work` is sized (the active-set solver
+// checks every answer it calls optimal). `floor` is the smallest scale the
+// stationarity and dual residuals are measured against: 1 above (terms
+// below 1 count as 1); the solver passes a tiny one, so that they are
+// relative to the problem's own gradient however small it is.
+struct KktWorkspace {
+  Eigen::VectorXd hx, aty, grad;
+};
+KktResiduals kkt_residuals(const Problem& p, const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                           const Eigen::VectorXd& y_bounds, KktWorkspace& work, double floor = 1.0);
 inline KktResiduals kkt_residuals(const Problem& p, const Result& r) {
   return kkt_residuals(p, r.x, r.y, r.y_bounds);
 }

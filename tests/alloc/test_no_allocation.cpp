@@ -46,6 +46,28 @@ TEST(NoAllocation, RepeatedActiveSetSolvesOfTheMpcQp) {
   EXPECT_EQ(counter.count(), 0);
 }
 
+// The semidefinite path (proximal rounds) reuses its workspace too: it
+// used to allocate an eigenvalue solver, a matrix, active-set copies and
+// temporaries on every solve.
+TEST(NoAllocation, RepeatedActiveSetSolvesOfSemidefiniteQps) {
+  std::mt19937 rng(5);
+  std::vector<qp::Problem> problems;
+  for (int i = 0; i < 50; ++i) problems.push_back(testing::semidefinite_qp(rng, 4).problem);
+  qp::ActiveSetSolver solver;
+  qp::Result result;
+  for (const qp::Problem& p : problems) solver.solve(p, result, nullptr);  // sizes the workspace
+  result.active.reserve(16);
+  result.message.reserve(256);
+  testing::CountAllocations counter;
+  int optimal = 0;
+  for (const qp::Problem& p : problems) {
+    solver.solve(p, result, nullptr);
+    optimal += result.status == qp::Status::optimal && result.proximal_iterations > 0;
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_EQ(optimal, static_cast<int>(problems.size()));
+}
+
 // 100 linearisations along the thigh; the allocations counted while they ran.
 void expect_linearising_allocates_nothing(const limb::LimbModel& model) {
   limb::JointVector q(2);

@@ -101,6 +101,66 @@ TEST(SolverBehaviour, UnboundedSemidefiniteProblemIsReported) {
   EXPECT_EQ(ActiveSetSolver().solve(p).status, Status::unbounded);
 }
 
+// A zero-curvature direction that lowers the objective but runs into a far
+// bound: the proximal rounds take equal steps towards it, and three such
+// steps used to be called unbounded.
+TEST(SolverBehaviour, AFarBoundIsNotUnbounded) {
+  // min -x1 + x2^2 with 0 <= x1 <= 1e8: x = (1e8, 0).
+  Problem p;
+  p.H = Eigen::Vector2d(0.0, 2.0).asDiagonal();
+  p.g = Eigen::Vector2d(-1.0, 0.0);
+  p.A.resize(0, 2);
+  p.l.resize(0);
+  p.u.resize(0);
+  p.lb = Eigen::Vector2d(0.0, -1.0);
+  p.ub = Eigen::Vector2d(1e8, 1.0);
+  const Result r = ActiveSetSolver().solve(p);
+  ASSERT_TRUE(satisfies_kkt(p, r));
+  EXPECT_NEAR(r.x[0], 1e8, 1e-6);
+  EXPECT_NEAR(r.x[1], 0.0, 1e-9);
+  // A row blocks it just as well: x1 + x2 <= 1e7.
+  p.A = Eigen::RowVector2d(1.0, 1.0);
+  p.l = Eigen::VectorXd::Constant(1, -kInf);
+  p.u = Eigen::VectorXd::Constant(1, 1e7);
+  p.ub[0] = kInf;
+  const Result row = ActiveSetSolver().solve(p);
+  ASSERT_TRUE(satisfies_kkt(p, row));
+  EXPECT_NEAR(row.x[0] + row.x[1], 1e7, 1e-5);
+}
+
+// The same problem scaled down: its proximal rounds take steps of 1e-15.
+// "x stopped moving" was judged against max(1, |x|), so the first round
+// ended it, and x = 1e-15 came back as optimal (the solution is x1 = 1).
+// Whatever the status now, optimal must mean the solution.
+TEST(SolverBehaviour, ATinyProblemIsNotCalledSolvedAtItsFirstProximalRound) {
+  Problem p;
+  p.H = Eigen::Vector2d(0.0, 2.0).asDiagonal();
+  p.g = Eigen::Vector2d(-1e-21, 0.0);
+  p.A.resize(0, 2);
+  p.l.resize(0);
+  p.u.resize(0);
+  p.lb = Eigen::Vector2d(0.0, -1.0);
+  p.ub = Eigen::Vector2d(1.0, 1.0);
+  const Result r = ActiveSetSolver().solve(p);
+  if (r.status == Status::optimal) {
+    EXPECT_NEAR(r.x[0], 1.0, 1e-9) << "called optimal at x1 = " << r.x[0];
+  } else {
+    EXPECT_TRUE(r.status == Status::max_iterations || r.status == Status::failed) << to_string(r.status);
+  }
+}
+
+// Every optimal answer passes a final KKT check; one that does not is
+// failed, with the residuals in the message (a tolerance no answer meets
+// shows the check runs).
+TEST(SolverBehaviour, AnAnswerThatFailsTheFinalKktCheckIsNotOptimal) {
+  ActiveSetOptions strict;
+  strict.kkt_tolerance = -1.0;
+  const Result r = ActiveSetSolver(strict).solve(box_problem());
+  EXPECT_EQ(r.status, Status::failed);
+  EXPECT_NE(r.message.find("KKT check failed"), std::string::npos) << r.message;
+  EXPECT_TRUE(satisfies_kkt(box_problem(), ActiveSetSolver().solve(box_problem())));
+}
+
 TEST(SolverBehaviour, LinearProgramThroughTheProximalPath) {
   // min -x1 - 2 x2 s.t. x1 + x2 <= 4, x1 <= 3, x >= 0: x = (0, 4).
   Problem p;
