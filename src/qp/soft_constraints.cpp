@@ -7,6 +7,21 @@
 
 namespace limbmpc::qp {
 
+double default_penalty(const Problem& p, const std::vector<int>& soft) {
+  const int n = p.variables(), m = p.rows();
+  const double h = p.H.cwiseAbs().maxCoeff(), g = p.g.cwiseAbs().maxCoeff();
+  double box = 0.0;  // largest |bound| when every variable's bounds are hard and finite
+  bool bounded = true;
+  for (int j = 0; j < n && bounded; ++j) {
+    const double lo = lower_bound(p, j), hi = upper_bound(p, j);
+    bounded = std::isfinite(lo) && std::isfinite(hi) && !std::binary_search(soft.begin(), soft.end(), m + j);
+    box = std::max({box, std::abs(lo), std::abs(hi)});
+  }
+  if (!bounded) return 1e6 * std::max({1.0, h, g});
+  const double gradient = g + h * box;
+  return gradient > 0.0 ? 1e4 * gradient : 1.0;
+}
+
 void ElasticSolver::solve(const Problem& p, const SoftOptions& options, Result& out) {
   validate(p);
   const int n = p.variables(), m = p.rows();
@@ -16,9 +31,7 @@ void ElasticSolver::solve(const Problem& p, const SoftOptions& options, Result& 
   for (int c : soft)
     if (c < 0 || c >= m + n) throw std::invalid_argument("soft: constraint " + std::to_string(c) + " does not exist");
   const int k = static_cast<int>(soft.size());
-  const double rho = options.penalty > 0.0
-                         ? options.penalty
-                         : 1e6 * std::max({1.0, p.H.cwiseAbs().maxCoeff(), p.g.cwiseAbs().maxCoeff()});
+  const double rho = options.penalty > 0.0 ? options.penalty : default_penalty(p, soft);
   constexpr double inf = std::numeric_limits<double>::infinity();
 
   std::vector<int> slack_of(m + n, -1);

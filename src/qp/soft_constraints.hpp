@@ -6,8 +6,16 @@
 // exact L1 penalty rho_c s_c (plus 1/2 delta s_c^2 with delta = 1e-9 rho_c,
 // which keeps the problem strictly convex without changing which
 // constraints relax). With rho_c above the largest multiplier the elastic
-// problem returns the hard optimum whenever one exists. The default penalty
-// is 1e6 max(1, max|H|, max|g|) per unit of a unit-norm row.
+// problem returns the hard optimum whenever one exists.
+//
+// The default penalty is scaled to the multipliers it must exceed: with
+// every variable's bounds hard and finite, a unit-norm row's multiplier is
+// about the gradient's size over the box, G = max|g| + max|H| max|bound|,
+// and rho = 1e4 G (1 if G = 0). For the MPC's QP with the paper's weights
+// (alpha = 5e9, steps of 0.01 m) that is about 1e4 times the multipliers,
+// where 1e6 max|H| was about 1e16: far past what the solver's tolerances
+// can resolve against the cost. Without finite hard bounds there is no such
+// scale and the penalty is 1e6 max(1, max|H|, max|g|) as before.
 #pragma once
 
 #include <vector>
@@ -20,6 +28,9 @@ struct SoftOptions {
   std::vector<int> soft;  // constraint indices allowed to relax
   double penalty = 0.0;   // rho for a unit-norm row; 0 picks the default
 };
+
+// The penalty rho chosen when SoftOptions::penalty is 0 (`soft` sorted).
+double default_penalty(const Problem& problem, const std::vector<int>& soft);
 
 class ElasticSolver {
  public:

@@ -134,5 +134,37 @@ TEST(SoftMode, InfeasibleMpcStepsStayWithinTheStepLimits) {
   EXPECT_GT(infeasible, 20);
 }
 
+// The penalty must exceed the hard problem's multipliers, and by no more
+// than it needs: with the paper's weights (alpha = 5e9) 1e6 max|H| was about
+// 1e16, some 1e8 times the gradients the cost can have within the step
+// limits. A relaxed row's multiplier is its penalty (per unit of the
+// row's norm), so the result shows which penalty was used.
+TEST(SoftMode, ThePenaltyIsScaledToTheProblemNotToMaxH) {
+  std::mt19937 rng(53);
+  ActiveSetSolver inner;
+  ElasticSolver elastic(inner);
+  int infeasible = 0;
+  for (int i = 0; i < 2000 && infeasible < 30; ++i) {
+    const Problem p = testing::build_mpc_qp(testing::random_mpc_state(rng, true));
+    if (ActiveSetSolver().solve(p).status != Status::infeasible) continue;
+    ++infeasible;
+    SoftOptions options;
+    for (int r = 0; r < p.rows(); ++r) options.soft.push_back(r);
+    Result soft;
+    elastic.solve(p, options, soft);
+    ASSERT_EQ(soft.status, Status::optimal) << "#" << i;
+    ASSERT_FALSE(soft.relaxed.empty());
+    // The largest gradient the cost can have within the step limits.
+    const double step = p.ub.lpNorm<Eigen::Infinity>();
+    const double gradient = p.g.lpNorm<Eigen::Infinity>() + p.H.cwiseAbs().maxCoeff() * step;
+    for (const Relaxation& r : soft.relaxed) {
+      const double penalty = std::abs(soft.y[r.index]) / p.A.row(r.index).norm();
+      EXPECT_LE(penalty, 1e5 * gradient) << "#" << i << " row " << r.index << ": penalty " << penalty;
+      EXPECT_GE(penalty, 10.0 * gradient) << "#" << i << " row " << r.index;
+    }
+  }
+  EXPECT_GT(infeasible, 10);
+}
+
 }  // namespace
 }  // namespace limbmpc::qp
