@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -108,12 +109,13 @@ void check_paddle_stability(const YAML::Node& root, const std::string& file, con
   for (std::size_t i = 0; i < config.paddles.size(); ++i) {
     const PaddleConfig& p = config.paddles[i];
     if (p.stiffness * h * h + p.damping * h <= m) continue;
+    char bound[64];
+    std::snprintf(bound, sizeof bound, "%.3g", std::max(0.0, (m - p.damping * h) / (h * h)));
     const std::string why =
         "too stiff for the explicit integrator: a " + format_number(m) + " kg paddle with stiffness " +
         format_number(p.stiffness) + " N/m and damping " + format_number(p.damping) + " N s/m at timestep " +
-        format_number(h) + " s needs k h^2 + c h <= m (stable below 4 m for k h^2 + 2 c h; here " +
-        format_number(p.stiffness * h * h + p.damping * h) + " kg), so stiffness <= " +
-        format_number(std::max(0.0, (m - p.damping * h) / (h * h))) + " N/m here";
+        format_number(h) + " s needs k h^2 + c h <= m (its stability limit k h^2 + 2 c h < 4 m at twice the timestep), " +
+        "so stiffness <= " + bound + " N/m here";
     // Blame what the config set: the paddle's key, else the timestep.
     const std::string item = "paddles[" + std::to_string(i) + "]";
     const YAML::Node list = root["paddles"];
