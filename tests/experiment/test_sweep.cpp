@@ -164,15 +164,20 @@ TEST(Sweep, NamesThatAreNotPlainFileNamesAreRefusedWithTheirPosition) {
   EXPECT_EQ(error("sweep:\n  goals: [{name: ., q: [0.3, 0.1]}]\n"),
             "n.yaml:2:18: sweep.goals[0].name: '.' is not a plain file name: use letters, digits, _ . - + only, "
             "not starting with '.'");
-  EXPECT_EQ(error("sweep:\n  goals: [{name: .hidden, q: [0.3, 0.1]}]\n").substr(0, 35), "n.yaml:2:18: sweep.goals[0].name: ");
-  EXPECT_EQ(error("sweep:\n  goals: [{name: '', q: [0.3, 0.1]}]\n").substr(0, 35), "n.yaml:2:18: sweep.goals[0].name: ");
-  EXPECT_EQ(error("sweep:\n  goals: [{name: a/b, q: [0.3, 0.1]}]\n").substr(0, 35), "n.yaml:2:18: sweep.goals[0].name: ");
-  EXPECT_EQ(error("sweep:\n  goals: [{name: \"a\\0b\", q: [0.3, 0.1]}]\n").substr(0, 35),
-            "n.yaml:2:18: sweep.goals[0].name: ");
-  EXPECT_EQ(error("sweep:\n  variations:\n    - name: k\n      options: [{name: '..'}]\n").substr(0, 50),
-            "n.yaml:4:24: sweep.variations[0].options[0].name: ");
-  EXPECT_EQ(error("sweep:\n  variations:\n    - name: '.'\n      options: [{name: a}]\n").substr(0, 35),
-            "n.yaml:3:13: sweep.variations[0].name: ");
+  const struct {
+    const char* text;
+    const char* prefix;
+  } refused[] = {
+      {"sweep:\n  goals: [{name: .hidden, q: [0.3, 0.1]}]\n", "n.yaml:2:18: sweep.goals[0].name: '.hidden'"},
+      {"sweep:\n  goals: [{name: '', q: [0.3, 0.1]}]\n", "n.yaml:2:18: sweep.goals[0].name: ''"},
+      {"sweep:\n  goals: [{name: a/b, q: [0.3, 0.1]}]\n", "n.yaml:2:18: sweep.goals[0].name: 'a/b'"},
+      {"sweep:\n  goals: [{name: \"a\\0b\", q: [0.3, 0.1]}]\n", "n.yaml:2:18: sweep.goals[0].name: 'a\\0b'"},
+      {"sweep:\n  variations:\n    - name: k\n      options: [{name: '..'}]\n",
+       "n.yaml:4:24: sweep.variations[0].options[0].name: every option needs a name: '..'"},
+      {"sweep:\n  variations:\n    - name: '.'\n      options: [{name: a}]\n",
+       "n.yaml:3:13: sweep.variations[0].name: every variation set needs a name: '.'"},
+  };
+  for (const auto& c : refused) EXPECT_EQ(error(c.text).rfind(c.prefix, 0), 0u) << error(c.text);
   // Dots inside a name are fine.
   EXPECT_EQ(error("sweep:\n  goals: [{name: a..b, q: [0.3, 0.1]}]\n  variations: [{name: k, options: [{name: x.}]}]\n"),
             "accepted");
