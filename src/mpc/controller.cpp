@@ -1,5 +1,7 @@
 #include "mpc/controller.hpp"
 
+#include "qp/active_set_solver.hpp"
+
 namespace limbmpc::mpc {
 
 const char* to_string(StepKind kind) {
@@ -14,7 +16,9 @@ const char* to_string(StepKind kind) {
 MpcController::MpcController(limb::LimbParams model, MpcParams params)
     : model_(std::move(model)),
       params_(params),
-      solver_(qp::make_solver(params.backend)),
+      solver_(params.backend == qp::Backend::active_set ? std::make_unique<qp::ActiveSetSolver>(params.active_set)
+                                                        : qp::make_solver(params.backend)),
+      fallback_(params.backend == qp::Backend::active_set ? qp::make_solver(qp::Backend::nlopt) : nullptr),
       elastic_(*solver_) {}
 
 void MpcController::step(const MeasuredState& state, const limb::JointVector& dq_des, MpcStep& out) {
@@ -45,10 +49,20 @@ void MpcController::step(const MeasuredState& state, const limb::JointVector& dq
 
   if (record_ != nullptr) record_->push_back(problem_);
   solver_->solve(problem_, result_, have_warm_ ? &warm_ : nullptr);
-  out.status = result_.status;
   out.iterations = result_.iterations;
+  bool fell_back = false;
+  if ((result_.status == qp::Status::max_iterations || result_.status == qp::Status::failed) && fallback_) {
+    // No answer from the active set (never an answer to use as it is): the
+    // same hard QP through NLopt.
+    out.message = std::string("active-set QP ") + qp::to_string(result_.status) +
+                  (result_.message.empty() ? "" : " (" + result_.message + ")") + "; solved by NLopt instead";
+    fallback_->solve(problem_, result_, nullptr);
+    out.iterations += result_.iterations;
+    fell_back = true;
+  }
+  out.status = result_.status;
   if (result_.status == qp::Status::optimal) {
-    out.kind = StepKind::hard;
+    out.kind = fell_back ? StepKind::soft : StepKind::hard;
   } else if (params_.soft_mode && result_.status == qp::Status::infeasible) {
     // Rows soft (joint limits, friction, normal band); step limits stay hard.
     soft_.soft.resize(layout.rows());
@@ -62,7 +76,7 @@ void MpcController::step(const MeasuredState& state, const limb::JointVector& dq
     out.kind = StepKind::failed;
   }
   if (out.kind == StepKind::failed) {
-    out.message = std::string("QP ") + qp::to_string(result_.status);
+    out.message = (fell_back ? out.message + ": NLopt: " : std::string("QP ")) + qp::to_string(result_.status);
     out.q_predicted = state.q;
     out.f_predicted = state.force;
     out.active.clear();

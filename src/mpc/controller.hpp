@@ -4,7 +4,11 @@
 //
 // When the hard QP is infeasible the elastic problem is solved instead (all
 // rows soft, the step limits hard) and the step says so; if even that fails
-// the step is zero and its status says why. Nothing falls back silently.
+// the step is zero and its status says why. When the active-set solver
+// gives no answer (max_iterations, or failed: its final KKT check did not
+// hold), NLopt solves the same hard QP; its answer is a soft step whose
+// message says so (and an infeasible verdict goes on to the elastic
+// problem). Nothing falls back silently.
 #pragma once
 
 #include <memory>
@@ -12,6 +16,7 @@
 
 #include "limb/linearisation.hpp"
 #include "mpc/fig2_qp.hpp"
+#include "qp/active_set_solver.hpp"
 #include "qp/soft_constraints.hpp"
 #include "qp/solver.hpp"
 
@@ -22,6 +27,7 @@ struct MpcParams {
   QpLimits limits;
   QpRows rows;                       // all of Fig. 2's constraint groups, unless an ablation drops one
   qp::Backend backend = qp::Backend::active_set;
+  qp::ActiveSetOptions active_set;   // that backend's options (tests cap its iterations)
   bool soft_mode = true;
   bool geometric_stiffness = false;  // exact derivative instead of Eq. 17's constant J
   // velocity_mpc only: aim at the pose extrapolated from the last step's
@@ -49,7 +55,7 @@ struct MpcStep {
   limb::JointVector q_predicted;    // q + Q dx
   limb::ContactVector f_predicted;  // f + F dx
   double condition_number = 0.0;
-  std::string message;              // why a step failed
+  std::string message;              // why a step was soft (a fallback) or failed; "" otherwise
 };
 
 class MpcController {
@@ -71,6 +77,7 @@ class MpcController {
   limb::LimbModel model_;
   MpcParams params_;
   std::unique_ptr<qp::QpSolver> solver_;
+  std::unique_ptr<qp::QpSolver> fallback_;  // NLopt behind the active-set solver (null for nlopt itself)
   qp::ElasticSolver elastic_;
   qp::SoftOptions soft_;
   qp::Problem problem_;

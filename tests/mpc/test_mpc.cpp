@@ -133,5 +133,28 @@ TEST(MpcStep, NloptBackendGivesTheSameStep) {
   EXPECT_LE((sa.dx_eq - sb.dx_eq).lpNorm<Eigen::Infinity>(), 1e-6);
 }
 
+// An active-set solve that ends at its iteration cap is no answer: the step
+// is NLopt's answer to the same QP, marked soft with the reason, not a
+// failed (zero) step and never the capped iterate.
+TEST(Mpc, AnActiveSetSolveAtItsIterationCapFallsBackToNlopt) {
+  MpcParams capped;
+  capped.active_set.max_iterations = 1;
+  MpcController full(limb::paper_leg(), MpcParams{}), one(limb::paper_leg(), capped);
+  const Fixture fx(0.2, -0.1);
+  const MeasuredState& state = fx.state;
+  const limb::JointVector dq = q2(0.03, 0.03);  // far: the step limits bind, more than one iteration
+  MpcStep hard, fallback;
+  full.step(state, dq, hard);
+  ASSERT_EQ(hard.kind, StepKind::hard) << hard.message;
+  ASSERT_GT(hard.iterations, 1);
+  one.step(state, dq, fallback);
+  EXPECT_EQ(fallback.kind, StepKind::soft);
+  EXPECT_EQ(fallback.status, qp::Status::optimal);
+  EXPECT_NE(fallback.message.find("active-set QP max_iterations"), std::string::npos) << fallback.message;
+  EXPECT_NE(fallback.message.find("NLopt"), std::string::npos) << fallback.message;
+  EXPECT_LE((fallback.dx_eq - hard.dx_eq).lpNorm<Eigen::Infinity>(), 1e-6) << fallback.dx_eq.transpose() << " vs "
+                                                                           << hard.dx_eq.transpose();
+}
+
 }  // namespace
 }  // namespace limbmpc::mpc
