@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace limbmpc::sim {
@@ -78,7 +79,9 @@ void Sensor::read(const mjModel* m, const mjData* d, Measurement& out) const {
   }
   for (int i = 0; i < paddles; ++i) {
     PaddleReading& p = out.paddles[i];
-    if (p.contacts > 0) p.contact_point = weighted[i] / weight[i];
+    // No contact, no contact point: NaN, never what the reading held before.
+    p.contact_point = p.contacts > 0 ? limb::Vec2(weighted[i] / weight[i])
+                                     : limb::Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
     // Positions along the link from its proximal joint (the body origin).
     const int link = paddle_links_[i], body = ids_.links[link];
     const limb::Vec2 joint(d->xpos[3 * body], d->xpos[3 * body + 2]);

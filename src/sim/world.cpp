@@ -34,14 +34,36 @@ void construct_call(void* p) {
 
 }  // namespace
 
+// Per-paddle settings a config leaves empty are the limb file's.
+WorldConfig completed(const Scene& scene, WorldConfig c) {
+  const LimbDescription& limb = *scene.ids().limb;
+  if (c.gains.empty())
+    for (const PaddleDescription& p : limb.paddles) {
+      PaddleGains g;
+      g.stiffness = limb::Mat2::Identity() * p.stiffness;
+      g.damping = limb::Mat2::Identity() * p.damping;
+      c.gains.push_back(g);
+    }
+  if (c.paddle_link.empty())
+    for (const PaddleDescription& p : limb.paddles) c.paddle_link.push_back(limb.link_index(p.link));
+  if (c.paddle_distance.empty())
+    for (const PaddleDescription& p : limb.paddles) c.paddle_distance.push_back(p.distance);
+  if (c.last_link_length <= 0.0) c.last_link_length = limb.links.back().scene_length;
+  return c;
+}
+
 World::World(const Scene& scene, const WorldConfig& config)
-    : scene_(scene), config_(config), controller_(scene, config.gains),
-      passive_(scene, config.passive),
-      sensor_(scene, config.paddle_link) {
+    : scene_(scene),
+      config_(completed(scene, config)),
+      controller_(scene, config_.gains),
+      passive_(scene, config_.passive),
+      sensor_(scene, config_.paddle_link) {
   Construction c{scene.model()};
   guarded_call(construct_call, &c);
   model_.reset(c.model);
   data_.reset(c.data);
+  if (static_cast<int>(config_.paddle_distance.size()) != scene.ids().paddle_count())
+    throw std::invalid_argument("a distance is needed for each of the scene's paddles");
   model_->opt.timestep = config.timestep;
   if (config.noslip_iterations >= 0) model_->opt.noslip_iterations = config.noslip_iterations;
   model_->opt.gravity[0] = model_->opt.gravity[1] = 0.0;

@@ -27,7 +27,7 @@ struct WorldConfig {
   int noslip_iterations = -1;  // MuJoCo's noslip passes; -1 keeps the scene file's
   // Per paddle of the scene's limb, in its order: gains, the link it
   // supports (an index into the limb's links) and its distance along it
-  // from that link's joint (m).
+  // from that link's joint (m). Left empty: the limb file's.
   std::vector<PaddleGains> gains;
   std::vector<int> paddle_link;
   std::vector<double> paddle_distance;

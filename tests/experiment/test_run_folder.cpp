@@ -3,12 +3,19 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <iterator>
 #include <regex>
 #include <sstream>
+#include <thread>
 
+#include <unistd.h>
+
+#include "common/atomic_file.hpp"
+#include "common/file_lock.hpp"
 #include "common/json.hpp"
 #include "support/run_command.hpp"
 
@@ -49,6 +56,118 @@ int csv_rows(const fs::path& csv) {
   int lines = 0;
   for (std::string line; std::getline(in, line);) ++lines;
   return lines - 1;
+}
+
+// One short trial.
+const char* kOne = "protocol: {hold_time: 0.5, settle_time: 0.5, cap_factor: 4}\nsweep: {goals: [{name: a, q: [0.26, -0.04]}]}\n";
+
+// The window of an opening process between its exclusive lock (deciding,
+// writing config.yaml) and its shared one (running): flock converts by
+// dropping one lock and taking the other, and a --resume --allow-changed
+// that came in between rewrote config.yaml under the live run. Opening is
+// serialised by .locks/open, held until the shared lock is; this test holds
+// it as a process in that window would.
+TEST(RunFolder, AnOpeningProcessBetweenItsLocksIsNotOvertaken) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kOne);
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_limbmpc("run " + quoted(dir / "s.yaml") + " --out " + quoted(out)).exit_code, 0);
+  const std::string config = read_text(out / "config.yaml");
+  write_text(dir / "changed.yaml", std::string(kOne).replace(std::string(kOne).find("0.26"), 4, "0.27"));
+
+  std::optional<FileLock> gate = FileLock::lock(out / ".locks" / "open", FileLock::Mode::exclusive);
+  testing::CommandResult rival;
+  std::thread t([&] {
+    rival = run_limbmpc("run " + quoted(dir / "changed.yaml") + " --resume --allow-changed --out " + quoted(out));
+  });
+  bool rewritten = false;
+  for (int k = 0; k < 30 && !rewritten; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    rewritten = read_text(out / "config.yaml") != config;
+  }
+  EXPECT_FALSE(rewritten) << "config.yaml was rewritten while another process was opening the folder";
+  // The opener now holds its shared lock, and lets the next one in.
+  const FileLock running = FileLock::lock(out / ".locks" / "folder", FileLock::Mode::shared);
+  gate.reset();
+  t.join();
+  EXPECT_EQ(rival.exit_code, 2) << rival.err;
+  EXPECT_NE(rival.err.find("another limbmpc process is running a different sweep here"), std::string::npos)
+      << rival.err;
+  EXPECT_EQ(read_text(out / "config.yaml"), config);
+}
+
+// Temporary names carry the host as well as the pid: processes on two
+// hosts of a cluster sharing the folder can have one pid.
+TEST(AtomicFile, ATemporaryNameOfTheSamePidOnAnotherHostDoesNotCollide) {
+  TempDir dir;
+  const fs::path target = dir / "config.yaml";
+  // What "<target>.tmp<pid>" of another host's process would look like to
+  // us (a folder, so that opening it for writing fails).
+  fs::create_directories(target.string() + ".tmp" + std::to_string(::getpid()));
+  write_file_atomically(target, "a: 1\n");
+  EXPECT_EQ(read_text(target), "a: 1\n");
+  char host[256] = "";
+  ASSERT_EQ(gethostname(host, sizeof host - 1), 0);
+  int temporaries = 0;
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    if (e.path().filename().string().find(".tmp") != std::string::npos) ++temporaries;
+  EXPECT_EQ(temporaries, 1);  // only the other one's
+}
+
+// "1x/4" used to be read as 1/4 (std::stoi stops at the x).
+TEST(RunFolder, AShardThatIsNotTwoWholeNumbersIsBadInputAndWritesNothing) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kOne);
+  for (const char* shard : {"1x/4", "1/4x", "/4", "1/", " 1/4", "1/+4", "0x1/4"}) {
+    const auto r = run_limbmpc("run " + quoted(dir / "s.yaml") + " --shard '" + shard + "' --out " + quoted(dir / "out"));
+    EXPECT_EQ(r.exit_code, 2) << shard << "\n" << r.err;
+    EXPECT_NE(r.err.find("--shard takes K/N"), std::string::npos) << shard << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << shard;
+  }
+}
+
+// --out naming a file used to end in a raw filesystem error and exit 1.
+TEST(RunFolder, AnOutThatIsAFileIsBadInputAndWritesNothing) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kOne);
+  write_text(dir / "taken", "mine\n");
+  for (const fs::path& out : {dir / "taken", dir / "taken" / "sub"}) {
+    const auto r = run_limbmpc("run " + quoted(dir / "s.yaml") + " --out " + quoted(out));
+    EXPECT_EQ(r.exit_code, 2) << out << "\n" << r.err;
+    EXPECT_NE(r.err.find("--out " + out.string() + ": " + (dir / "taken").string() + " is a file, not a folder"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(read_text(dir / "taken"), "mine\n");
+  }
+  // `limbmpc trial` refuses it before the trial runs, not after.
+  const auto trial = run_limbmpc("trial --set protocol.hold_time=0.5 --out " + quoted(dir / "taken"));
+  EXPECT_EQ(trial.exit_code, 2) << trial.err;
+  EXPECT_NE(trial.err.find((dir / "taken").string() + " is a file, not a folder"), std::string::npos) << trial.err;
+  EXPECT_EQ(read_text(dir / "taken"), "mine\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 2);  // s.yaml, taken
+}
+
+// A missing wall_time.json leaves the timing cell empty (a trial written by
+// `limbmpc trial`); one that is there but unreadable is an error to report.
+TEST(RunFolder, AnUnreadableWallTimeIsReportedNotSwallowed) {
+  TempDir dir;
+  write_text(dir / "s.yaml", kOne);
+  ASSERT_EQ(run_limbmpc("run " + quoted(dir / "s.yaml") + " --out " + quoted(dir / "out")).exit_code, 0);
+  const fs::path wall = dir / "out" / "trials" / "a" / "wall_time.json";
+  ASSERT_TRUE(fs::exists(wall));
+  const auto clean = run_limbmpc("report " + quoted(dir / "out"));
+  EXPECT_EQ(clean.exit_code, 0) << clean.err;
+  EXPECT_EQ(clean.err.find("wall_time.json"), std::string::npos) << clean.err;
+  write_text(wall, "{\"wall_seconds\": ");
+  const auto broken = run_limbmpc("report " + quoted(dir / "out"));
+  EXPECT_EQ(broken.exit_code, 0) << broken.err;  // the tables do not need it
+  EXPECT_NE(broken.err.find(wall.string()), std::string::npos) << broken.err;
+  const Json report = read_json_file(dir / "out" / "report.json");
+  ASSERT_TRUE(report.contains("unreadable_wall_times")) << report.dump();
+  EXPECT_EQ(report["unreadable_wall_times"].size(), 1u);
+  fs::remove(wall);
+  const auto missing = run_limbmpc("report " + quoted(dir / "out"));
+  EXPECT_EQ(missing.err.find("wall_time.json"), std::string::npos) << missing.err;
 }
 
 TEST(RunFolder, TwoProcessesStartedAtOnceShareTheTrialsAndRunNoneTwice) {

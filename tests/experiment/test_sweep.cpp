@@ -146,6 +146,43 @@ TEST(Sweep, GoalGridKeepsOnlyGoalsThatDoNotHyperextend) {
   for (std::size_t i = 0; i < moved.trials.size(); ++i) EXPECT_EQ(moved.trials[i].index, static_cast<int>(i));
 }
 
+// Names become folder and lock file names (trials/<id>, .locks/<id>.lock):
+// "." and ".." passed the character check, and the run then renamed a
+// scratch folder onto trials/.. . Every name is refused at its position.
+TEST(Sweep, NamesThatAreNotPlainFileNamesAreRefusedWithTheirPosition) {
+  const auto error = [](const std::string& text) {
+    try {
+      expand_sweep_text(text, "n.yaml", {});
+    } catch (const yaml::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error("sweep:\n  goals: [{name: '..', q: [0.3, 0.1]}]\n"),
+            "n.yaml:2:18: sweep.goals[0].name: '..' is not a plain file name: use letters, digits, _ . - + only, "
+            "not starting with '.'");
+  EXPECT_EQ(error("sweep:\n  goals: [{name: ., q: [0.3, 0.1]}]\n"),
+            "n.yaml:2:18: sweep.goals[0].name: '.' is not a plain file name: use letters, digits, _ . - + only, "
+            "not starting with '.'");
+  const struct {
+    const char* text;
+    const char* prefix;
+  } refused[] = {
+      {"sweep:\n  goals: [{name: .hidden, q: [0.3, 0.1]}]\n", "n.yaml:2:18: sweep.goals[0].name: '.hidden'"},
+      {"sweep:\n  goals: [{name: '', q: [0.3, 0.1]}]\n", "n.yaml:2:18: sweep.goals[0].name: ''"},
+      {"sweep:\n  goals: [{name: a/b, q: [0.3, 0.1]}]\n", "n.yaml:2:18: sweep.goals[0].name: 'a/b'"},
+      {"sweep:\n  goals: [{name: \"a\\0b\", q: [0.3, 0.1]}]\n", "n.yaml:2:18: sweep.goals[0].name: 'a\\0b'"},
+      {"sweep:\n  variations:\n    - name: k\n      options: [{name: '..'}]\n",
+       "n.yaml:4:24: sweep.variations[0].options[0].name: every option needs a name: '..'"},
+      {"sweep:\n  variations:\n    - name: '.'\n      options: [{name: a}]\n",
+       "n.yaml:3:13: sweep.variations[0].name: every variation set needs a name: '.'"},
+  };
+  for (const auto& c : refused) EXPECT_EQ(error(c.text).rfind(c.prefix, 0), 0u) << error(c.text);
+  // Dots inside a name are fine.
+  EXPECT_EQ(error("sweep:\n  goals: [{name: a..b, q: [0.3, 0.1]}]\n  variations: [{name: k, options: [{name: x.}]}]\n"),
+            "accepted");
+}
+
 TEST(Sweep, BrokenSweepsNameFileLineAndKey) {
   struct Case {
     const char* text;
