@@ -72,4 +72,4 @@ set_target_properties(limbmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 include(GNUInstallDirs)
 install(TARGETS limbmpc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/limbmpc/models
-        FILES_MATCHING PATTERN "*.xml")
+        FILES_MATCHING PATTERN "*.xml" PATTERN "*.limb.yaml")

@@ -80,7 +80,8 @@ TEST(CliModel, WrongNumberOfAnglesExitsTwo) {
 
 TEST(CliModel, SingularConfigurationExitsOneWithTheConditionNumber) {
   TempDir dir;
-  write_text(dir / "one_paddle.yaml", "paddles:\n  - {link: thigh, distance: 0.2}\n");
+  // Both paddles under the thigh: nothing holds the shank up.
+  write_text(dir / "one_paddle.yaml", "paddles:\n  - {link: thigh, distance: 0.2}\n  - {link: thigh, distance: 0.3}\n");
   const auto r = run_limbmpc("model --config '" + (dir / "one_paddle.yaml").string() + "' --q 0.3,0");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(r.out.empty());

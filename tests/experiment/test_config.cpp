@@ -59,16 +59,22 @@ TEST(Config, ControllerModelScalesTheLeg) {
   EXPECT_DOUBLE_EQ(model.contacts[1].stiffness(0, 1), 0.0);
 }
 
-TEST(Config, ThreeLinkChainIsAccepted) {
-  const Config c = parse_config(
-      "leg:\n  links:\n"
-      "    - {name: upper, length: 0.3, mass: 2.0, radius: 0.04}\n"
-      "    - {name: fore, length: 0.25, mass: 1.4, radius: 0.03, com_fraction: 0.43}\n"
-      "    - {name: hand, length: 0.1, mass: 0.5, radius: 0.02}\n"
-      "paddles:\n  - {link: upper, distance: 0.15}\n  - {link: hand, distance: 0.05}\n",
-      "arm.yaml");
-  EXPECT_EQ(controller_limb(c).links.size(), 3u);
-  EXPECT_EQ(controller_limb(c).contacts[1].link, 2);
+// The controller's links are the limb's: a three-link chain over the
+// two-link leg is refused where it is written, not when the world is built.
+TEST(Config, AChainOfAnotherLengthThanTheLimbIsRefusedWithItsLine) {
+  try {
+    parse_config(
+        "leg:\n  links:\n"
+        "    - {name: upper, length: 0.3, mass: 2.0, radius: 0.04}\n"
+        "    - {name: fore, length: 0.25, mass: 1.4, radius: 0.03, com_fraction: 0.43}\n"
+        "    - {name: hand, length: 0.1, mass: 0.5, radius: 0.02}\n"
+        "paddles:\n  - {link: upper, distance: 0.15}\n  - {link: hand, distance: 0.05}\n",
+        "arm.yaml");
+    FAIL() << "accepted";
+  } catch (const yaml::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("arm.yaml:3:5: leg.links: the right_leg has 2 links"), std::string::npos)
+        << e.what();
+  }
 }
 
 // Each file's first line reads "# expect: <substring of the error>".

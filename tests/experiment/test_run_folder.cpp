@@ -197,12 +197,14 @@ TEST(RunFolder, TwoProcessesStartedAtOnceShareTheTrialsAndRunNoneTwice) {
 
 TEST(RunFolder, AnIdleRunNeedsResumeAndResumeRerunsCrashedTrials) {
   TempDir dir;
-  // Paddles listed shank first: a valid config, but the MuJoCo world (one
-  // paddle per link, thigh first) throws when the trial builds it.
+  // A thigh the config says is 2 m long with a paddle 1.9 m along it: a
+  // valid config (the controller's model), but the placement finds no leg
+  // surface there in the MuJoCo scene and throws when the trial builds it.
   write_text(dir / "c.yaml", std::string(kShort).substr(0, std::string(kShort).find("sweep:")) +
                                  "sweep:\n  variations:\n    - name: pose\n      options:\n        - {name: ok}\n"
-                                 "        - {name: folded, set: {paddles: [{link: shank, distance: 0.198}, "
-                                 "{link: thigh, distance: 0.2}]}}\n");
+                                 "        - {name: folded, set: {leg.links: [{name: thigh, length: 2.0, mass: 12.3}, "
+                                 "{name: shank, length: 0.41402, mass: 4.95}], paddles: [{link: thigh, distance: 1.9}, "
+                                 "{link: shank, distance: 0.198}]}}\n");
   const std::string args = "run " + quoted(dir / "c.yaml") + " --out " + quoted(dir / "out");
   const auto first = run_limbmpc(args);
   EXPECT_EQ(first.exit_code, 1) << first.err;

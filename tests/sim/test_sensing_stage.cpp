@@ -12,6 +12,7 @@ Measurement reading(double q0, double f0) {
   Measurement m;
   m.q.resize(2);
   m.q << q0, -q0;
+  m.paddles.resize(2);
   m.paddles[0].force = limb::Vec2(f0, 2 * f0);
   m.paddles[1].force = limb::Vec2(-f0, 0.5 * f0);
   return m;

@@ -221,6 +221,7 @@ TEST(World, SameStateSameTrajectory) {
 
 TEST(World, StiffnessAndDampingComeFromCode) {
   WorldConfig config;
+  config.gains.resize(2);  // the limb file's two paddles
   config.gains[0].hinge_damping = 7.0;
   World w(scene(), config);
   EXPECT_DOUBLE_EQ(w.model()->dof_damping[scene().ids().paddles[0].dof_pitch], 7.0);

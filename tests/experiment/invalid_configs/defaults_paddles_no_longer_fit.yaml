@@ -2,3 +2,4 @@
 leg:
   links:
     - {name: thigh, length: 0.4, mass: 12, radius: 0.06}
+    - {name: calf, length: 0.4, mass: 5, radius: 0.05}
