@@ -65,14 +65,14 @@ void read_paddle(Reader r, const LimbDescription& limb, PaddleDescription& p) {
     r.fail("distance", "lies beyond the end of link '" + p.link + "'");
 }
 
-struct LoadCall {
+struct LimbSceneLoad {
   const char* path;
   char* error;
   int error_size;
   mjModel* model = nullptr;
 };
-void load_call(void* p) {
-  auto* c = static_cast<LoadCall*>(p);
+void limb_scene_load(void* p) {
+  auto* c = static_cast<LimbSceneLoad*>(p);
   c->model = mj_loadXML(c->path, nullptr, c->error, c->error_size);
 }
 
@@ -80,8 +80,8 @@ void load_call(void* p) {
 // as a chain. Errors point at the limb file's key.
 void check_against_scene(const LimbDescription& limb, const Reader& top, const Positions& at) {
   char error[1024] = "";
-  LoadCall call{limb.scene.c_str(), error, sizeof error};
-  guarded_call(load_call, &call);
+  LimbSceneLoad call{limb.scene.c_str(), error, sizeof error};
+  guarded_call(limb_scene_load, &call);
   if (call.model == nullptr) top.fail("scene", "MuJoCo could not load '" + limb.scene + "': " + error);
   std::unique_ptr<mjModel, void (*)(mjModel*)> model(call.model, mj_deleteModel);
   const mjModel* m = model.get();
