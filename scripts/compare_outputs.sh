@@ -26,48 +26,6 @@ outputs() {
 }
 outputs "$a" "$T/a"
 outputs "$b" "$T/b"
-/usr/bin/python3 - "$T/a" "$T/b" <<'PY'
-import csv, io, os, sys
-a, b = sys.argv[1:3]
-skip_files = {"timing.csv", "wall_time.json", "provenance.yaml", "report.json"}
-skip_keys = ("git_commit", "git_dirty", "physics_us_per_step")
-
-
-def files(top):
-    out = set()
-    for root, dirs, names in os.walk(top):
-        dirs[:] = [d for d in dirs if d != "processes"]
-        out |= {os.path.relpath(os.path.join(root, n), top) for n in names if n not in skip_files}
-    return out
-
-
-def text(path):
-    """The file's bytes as text, less what names the binary: JSON lines of
-    skip_keys, CSV columns of skip_keys (the rest of each row as written)."""
-    data = open(path, "rb").read().decode()
-    if path.endswith(".json"):
-        return "".join(l for l in data.splitlines(True) if not any(f'"{k}"' in l for k in skip_keys))
-    if path.endswith(".csv") and any(k in data.split("\n", 1)[0] for k in skip_keys):
-        rows = list(csv.reader(io.StringIO(data)))
-        keep = [i for i, c in enumerate(rows[0]) if c not in skip_keys]
-        out = io.StringIO()
-        csv.writer(out, lineterminator="\n").writerows([[r[i] for i in keep] for r in rows])
-        return out.getvalue()
-    return data
-
-
-same = differ = 0
-for rel in sorted(files(a) | files(b)):
-    pa, pb = os.path.join(a, rel), os.path.join(b, rel)
-    if not (os.path.exists(pa) and os.path.exists(pb)):
-        print("only in one:", rel)
-        differ += 1
-        continue
-    ok = text(pa) == text(pb)
-    same += ok
-    differ += not ok
-    if not ok:
-        print("differs:", rel)
-print(f"{same} files the same, {differ} different")
-sys.exit(1 if differ else 0)
-PY
+/usr/bin/python3 scripts/lib/compare_trees.py "$T/a" "$T/b" \
+  --skip-file timing.csv --skip-file wall_time.json --skip-file provenance.yaml --skip-file report.json \
+  --skip-dir processes --skip-key git_commit --skip-key git_dirty --skip-key physics_us_per_step
