@@ -12,7 +12,7 @@ source scripts/lib/packages.sh
 limbmpc_study_setup
 
 py=/usr/bin/python3
-out=results/ablations
+out=$(limbmpc_results_dir)/ablations
 mkdir -p "$out"
 start=$(date +%s)
 build/limbmpc run configs/ablations.yaml --resume --out "$out/table1"

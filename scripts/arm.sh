@@ -18,7 +18,7 @@ source scripts/lib/packages.sh
 limbmpc_study_setup
 
 py=/usr/bin/python3
-out=results/arm
+out=$(limbmpc_results_dir)/arm
 mkdir -p "$out/poses" "$out/holds"
 start=$(date +%s)
 build/limbmpc run configs/arm_goal_map.yaml --resume --out "$out/goal_map"

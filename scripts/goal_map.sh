@@ -14,7 +14,7 @@ source scripts/lib/packages.sh
 limbmpc_study_setup
 
 py=/usr/bin/python3
-out=results/beyond
+out=$(limbmpc_results_dir)/beyond
 mkdir -p "$out"
 start=$(date +%s)
 build/limbmpc run configs/goal_map_dense.yaml --resume --out "$out/goal_map"

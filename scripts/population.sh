@@ -11,7 +11,7 @@ limbmpc_study_setup
 
 py=/usr/bin/python3
 for study in population population_bmi30; do
-  out=results/$study
+  out=$(limbmpc_results_dir)/$study
   start=$(date +%s)
   build/limbmpc run configs/$study.yaml --resume --out "$out"
   end=$(date +%s)

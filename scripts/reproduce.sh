@@ -13,7 +13,7 @@ limbmpc_study_setup
 # Debian's interpreter: python3-matplotlib installs for /usr/bin/python3, which
 # need not be the python3 first on PATH.
 py=/usr/bin/python3
-out=results/paper
+out=$(limbmpc_results_dir)/paper
 mkdir -p "$out"
 rm -rf "$out/fig4" "$out/table1"
 start=$(date +%s)

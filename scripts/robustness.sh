@@ -10,7 +10,7 @@ source scripts/lib/packages.sh
 limbmpc_study_setup
 
 py=/usr/bin/python3
-out=results/robustness
+out=$(limbmpc_results_dir)/robustness
 start=$(date +%s)
 build/limbmpc run configs/robustness.yaml --resume --out "$out"
 end=$(date +%s)

@@ -50,6 +50,12 @@ limbmpc_build() {
   cmake --build "$dir" -j"$(nproc)"
 }
 
+# Where the studies write their folders: $LIMBMPC_RESULTS_DIR, else results/
+# (scripts/check_results.sh runs them into a scratch folder).
+limbmpc_results_dir() {
+  echo "${LIMBMPC_RESULTS_DIR:-results}"
+}
+
 # The start of a study script: what it needs to build and plot, and a build.
 limbmpc_study_setup() {
   limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
