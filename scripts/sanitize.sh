@@ -15,12 +15,13 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/lib/packages.sh
 
-limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_TEST_PACKAGES[@]}"
+limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_RENDER_PACKAGES[@]}" "${LIMBMPC_TEST_PACKAGES[@]}"
 
 launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   export CCACHE_BASEDIR=$PWD
+  export CCACHE_SLOPPINESS=pch_defines,time_macros  # what ccache needs with the precompiled headers
 fi
 # -O1 keeps the suite's 10,000-QP tests quick while keeping stacks readable;
 # no NDEBUG, so Eigen's and our asserts are checked too.

@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds limbmpc and runs the whole ctest suite.
+# Installs what is missing, builds everything (limbmpc, the tests, the
+# benchmarks and the study programs), runs the whole ctest suite, then
+# checks that the paper study still gives the committed results/paper
+# (scripts/check_results.sh paper, about 40 s).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/lib/packages.sh
 
-limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_TEST_PACKAGES[@]}"
+limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_RENDER_PACKAGES[@]}" \
+  "${LIMBMPC_TEST_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
 limbmpc_build build
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+scripts/check_results.sh paper

@@ -1,23 +1,28 @@
 # Debian bookworm packages limbmpc needs, and a helper that installs the
 # missing ones (apt-get; sudo when not root). Sourced by the set-up scripts.
 
-# Build, test and run.
+# Each set-up script installs what it builds and runs, no more:
+#   studies (reproduce.sh, goal_map.sh, ...): BUILD RENDER PLOT, build/limbmpc only
+#   test.sh: BUILD RENDER PLOT TEST, everything (and scripts/check_results.sh paper)
+# Build limbmpc (the command, its renderer and viewer included).
 LIMBMPC_BUILD_PACKAGES=(
-  cmake make g++ git pkg-config
+  cmake ninja-build make g++ git pkg-config
   libmujoco-dev libqhull-dev          # MuJoCo 2.2.2; its CMake config names qhull's headers
   libeigen3-dev libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev
-  libpng-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri   # off-screen rendering
-  libglfw3-dev                        # limbmpc view's window
-  ffmpeg                              # limbmpc video's H.264 encoder (run as a child process)
+  libpng-dev libegl-dev libgl-dev     # off-screen rendering (limbmpc render, filmstrip, video)
+  libglfw3-dev                        # limbmpc view's window (linked into limbmpc)
 )
-# The Slurm integration test, the GNU Parallel recipe, and limbmpc view's
-# test under a virtual X server (xvfb-run needs xauth, only recommended).
-LIMBMPC_TEST_PACKAGES=(slurmctld slurmd slurm-client munge parallel xvfb xauth)
+# What limbmpc render and filmstrip run on: Mesa's EGL and its software renderer.
+LIMBMPC_RENDER_PACKAGES=(libegl-mesa0 libgl1-mesa-dri)
+# The ctest suite: GoogleTest; ffmpeg for limbmpc video's tests (H.264,
+# run as a child process); the Slurm integration test, the GNU Parallel
+# recipe, and limbmpc view's test under a virtual X server (xvfb-run needs
+# xauth, only recommended).
+LIMBMPC_TEST_PACKAGES=(libgtest-dev libgmock-dev ffmpeg slurmctld slurmd slurm-client munge parallel xvfb xauth)
 # scripts/fuzz.sh: clang's libFuzzer and sanitizer runtimes, llvm-symbolizer for the stacks,
 # /usr/bin/time for each target's CPU time.
 LIMBMPC_FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev llvm-14 time)
-# Plots of the paper reproduction.
+# Plots of the studies (scripts/*.py, run with /usr/bin/python3).
 LIMBMPC_PLOT_PACKAGES=(python3 python3-matplotlib python3-numpy)
 
 limbmpc_missing_packages() {
@@ -43,10 +48,28 @@ limbmpc_ensure_packages() {
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing
 }
 
-# Configure and build into $1 (default build/) with every core.
+# Configures $1 (default build/) for Release: with Ninja when it is there,
+# ccache when it is there (CMakeLists.txt). Further arguments (-D...) are
+# given to a new folder; an existing one keeps its generator and options.
+limbmpc_configure() {
+  local dir=${1:-build}
+  [ $# -gt 0 ] && shift
+  if [ -f "$dir/CMakeCache.txt" ]; then
+    cmake -S . -B "$dir"
+    return
+  fi
+  local generator=()
+  command -v ninja > /dev/null && generator=(-G Ninja)
+  cmake -S . -B "$dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release "$@"
+}
+
+# Configure and build everything into $1 (default build/) with every core:
+# limbmpc, the tests, the benchmarks and the study programs.
 limbmpc_build() {
   local dir=${1:-build}
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release
+  local all=(-DLIMBMPC_BUILD_TESTS=ON -DLIMBMPC_BUILD_BENCHMARKS=ON -DLIMBMPC_BUILD_STUDY=ON)
+  limbmpc_configure "$dir" "${all[@]}"
+  cmake -S . -B "$dir" "${all[@]}" > /dev/null  # a folder a study configured gets them too
   cmake --build "$dir" -j"$(nproc)"
 }
 
@@ -56,10 +79,13 @@ limbmpc_results_dir() {
   echo "${LIMBMPC_RESULTS_DIR:-results}"
 }
 
-# The start of a study script: what it needs to build and plot, and a build.
+# The start of a study script: what it needs to build, render and plot, and
+# build/limbmpc (only that target; a new build/ is configured without the
+# tests, benchmarks and study programs: their GoogleTest is not installed).
 limbmpc_study_setup() {
-  limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
-  limbmpc_build build
+  limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_RENDER_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
+  limbmpc_configure build -DLIMBMPC_BUILD_TESTS=OFF -DLIMBMPC_BUILD_BENCHMARKS=OFF -DLIMBMPC_BUILD_STUDY=OFF
+  cmake --build build -j"$(nproc)" --target limbmpc
 }
 
 # Writes FILE: "WHAT: SECONDS s wall on N cores (time, commit)", the
