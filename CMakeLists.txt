@@ -14,6 +14,20 @@ option(LIMBMPC_BUILD_BENCHMARKS "Build the benchmark programs (bench/)" ON)
 option(LIMBMPC_BUILD_STUDY "Build the hold-study programs (study/)" ON)
 option(LIMBMPC_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 option(LIMBMPC_SANITIZE "Build everything with ASan and UBSan (scripts/sanitize.sh)" OFF)
+# Build speed (results/bench/build.md): each target's sources compiled in
+# batches, the heavy third-party headers parsed once, and ccache when present.
+option(LIMBMPC_UNITY_BUILD "Compile each target's sources in batches (CMAKE_UNITY_BUILD)" ON)
+option(LIMBMPC_PCH "Precompile the heavy third-party headers (Eigen, MuJoCo, yaml-cpp, nlohmann-json, GoogleTest)" ON)
+if(LIMBMPC_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8 CACHE STRING "Sources per unity batch")
+endif()
+find_program(LIMBMPC_CCACHE ccache)
+if(LIMBMPC_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  # pch_defines,time_macros: what ccache needs to cache sources built with a
+  # precompiled header.
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${LIMBMPC_CCACHE})
+endif()
 
 if(LIMBMPC_SANITIZE)
   # Our code and the header-only Eigen are instrumented; Debian's libraries
@@ -65,11 +79,49 @@ add_custom_target(limbmpc_version
           -DOUTPUT=${LIMBMPC_GENERATED}/common/version.hpp -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${LIMBMPC_GENERATED}/common/version.hpp)
 
+# Precompiled headers: the heavy third-party headers, parsed once for the
+# libraries and programs (limbmpc_pch) and once with GoogleTest on top for the
+# tests (limbmpc_pch_tests); every target reuses one of the two. All targets
+# share the same compile flags, which reusing a precompiled header needs.
+# <iostream> is left out: it adds a static initialiser to every source.
+set(LIMBMPC_PCH_HEADERS
+  <algorithm> <array> <chrono> <cmath> <filesystem> <functional> <map> <memory> <optional>
+  <set> <sstream> <stdexcept> <string> <vector>
+  <Eigen/Core> <Eigen/Cholesky> <Eigen/LU> <Eigen/QR>
+  <mujoco/mujoco.h> <yaml-cpp/yaml.h> <nlohmann/json.hpp>)
+function(limbmpc_pch_target name)
+  cmake_parse_arguments(ARG "" "" "HEADERS;DEPS" ${ARGN})
+  file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/pch/${name}.cpp CONTENT "// ${name}: the precompiled header's own source\n")
+  add_library(${name} OBJECT ${CMAKE_BINARY_DIR}/pch/${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} limbmpc_warnings)
+  target_precompile_headers(${name} PRIVATE ${ARG_HEADERS})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+endfunction()
+# limbmpc_reuse_pch(TARGET [TESTS]): TARGET's sources get limbmpc_pch (or limbmpc_pch_tests).
+function(limbmpc_reuse_pch target)
+  if(NOT LIMBMPC_PCH)
+    return()
+  endif()
+  if("${ARGN}" STREQUAL "TESTS")
+    target_precompile_headers(${target} REUSE_FROM limbmpc_pch_tests)
+  else()
+    target_precompile_headers(${target} REUSE_FROM limbmpc_pch)
+  endif()
+endfunction()
+if(LIMBMPC_PCH)
+  limbmpc_pch_target(limbmpc_pch HEADERS ${LIMBMPC_PCH_HEADERS}
+                     DEPS Eigen3::Eigen mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json)
+endif()
+
 add_subdirectory(src)
 
 if(LIMBMPC_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  if(LIMBMPC_PCH)
+    limbmpc_pch_target(limbmpc_pch_tests HEADERS ${LIMBMPC_PCH_HEADERS} <gtest/gtest.h>
+                       DEPS Eigen3::Eigen mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json GTest::gtest)
+  endif()
   add_subdirectory(tests)
 endif()
 

@@ -4,6 +4,7 @@ function(limbmpc_library name)
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE limbmpc_warnings)
+  limbmpc_reuse_pch(${name})
 endfunction()
 
 limbmpc_library(limbmpc_common
@@ -37,6 +38,12 @@ limbmpc_library(limbmpc_sim
           sim/clearance.cpp sim/human_scene.cpp sim/passive_joints.cpp sim/limb_description.cpp
   DEPS limbmpc_limb mujoco::mujoco)
 target_compile_definitions(limbmpc_sim PRIVATE LIMBMPC_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+# Sources whose file-local helpers share a name with another source's in the
+# same target compile on their own, outside the unity batches.
+# (clearance.cpp and world.cpp: forward_call; runner.cpp and run_folder.cpp:
+# host_name; cmd_view.cpp and cmd_filmstrip.cpp: kInterval, which differ.)
+set_source_files_properties(sim/clearance.cpp experiment/runner.cpp cli/cmd_view.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Rendering apart (EGL off-screen, GLFW windows, libpng; ffmpeg as a child
 # process), so that the physics and the experiment link none of it.
@@ -65,6 +72,7 @@ add_executable(limbmpc cli/main.cpp cli/cmd_model.cpp cli/cmd_qp.cpp cli/cmd_ren
 find_package(Threads REQUIRED)
 target_link_libraries(limbmpc PRIVATE Threads::Threads limbmpc_experiment limbmpc_render limbmpc_qpfile limbmpc_qp CLI11::CLI11 limbmpc_warnings)
 set_target_properties(limbmpc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+limbmpc_reuse_pch(limbmpc)
 
 # `cmake --install build --prefix P`: P/bin/limbmpc finds its scene in
 # P/share/limbmpc/models (sim/scene.cpp), so a copied install needs no

@@ -4,3 +4,4 @@
 add_executable(hold_map hold_map.cpp)
 target_link_libraries(hold_map PRIVATE limbmpc_experiment limbmpc_warnings)
 set_target_properties(hold_map PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/study)
+limbmpc_reuse_pch(hold_map)

@@ -13,6 +13,7 @@ function(limbmpc_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main limbmpc_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  limbmpc_reuse_pch(${name} TESTS)
   target_compile_definitions(${name} PRIVATE
     LIMBMPC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" LIMBMPC_BINARY="$<TARGET_FILE:limbmpc>")
   if(ARG_FIXTURE)
@@ -26,6 +27,7 @@ endfunction()
 add_library(limbmpc_testsupport STATIC support/reference_qp.cpp support/qp_generators.cpp)
 target_include_directories(limbmpc_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(limbmpc_testsupport PUBLIC limbmpc_mpc PRIVATE limbmpc_warnings)
+limbmpc_reuse_pch(limbmpc_testsupport)
 
 limbmpc_test(test_qp
   SOURCES qp/test_known_problems.cpp qp/test_random_problems.cpp qp/test_solver_behaviour.cpp
@@ -47,6 +49,12 @@ else()
   limbmpc_test(test_no_allocation
     SOURCES alloc/test_no_allocation.cpp support/allocation_counter.cpp
     DEPS limbmpc_qp limbmpc_experiment limbmpc_testsupport)
+  # The malloc interposer stays its own source: nothing else in its file, and
+  # no precompiled header (nothing it does not include itself).
+  set_source_files_properties(alloc/test_no_allocation.cpp support/allocation_counter.cpp
+    TARGET_DIRECTORY test_no_allocation PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  set_source_files_properties(support/allocation_counter.cpp
+    TARGET_DIRECTORY test_no_allocation PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 
 limbmpc_test(test_limb
