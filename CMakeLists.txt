@@ -15,9 +15,11 @@ option(LIMBMPC_BUILD_STUDY "Build the hold-study programs (study/)" ON)
 option(LIMBMPC_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 option(LIMBMPC_SANITIZE "Build everything with ASan and UBSan (scripts/sanitize.sh)" OFF)
 # Build speed (results/bench/build.md): each target's sources compiled in
-# batches, the heavy third-party headers parsed once, and ccache when present.
+# batches, and ccache when present. Precompiled headers are an option, off:
+# measured, they saved nothing (the optimiser, not parsing, takes the time)
+# and their own compiles cost more than that.
 option(LIMBMPC_UNITY_BUILD "Compile each target's sources in batches (CMAKE_UNITY_BUILD)" ON)
-option(LIMBMPC_PCH "Precompile the heavy third-party headers (Eigen, MuJoCo, yaml-cpp, nlohmann-json, GoogleTest)" ON)
+option(LIMBMPC_PCH "Precompile the heavy third-party headers (Eigen, MuJoCo, yaml-cpp, nlohmann-json, GoogleTest)" OFF)
 if(LIMBMPC_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8 CACHE STRING "Sources per unity batch")
