@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: 0e09f36d3d464c341f65b684deaa5cc68586ab7e
+git_commit: 2c76434b64388e93597a6f3cced7fa549ceba523
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 30395
+pid: 26169
 threads: 2
 shard: 0/1
 sweep_hash: cf90ebb9e738f7b2
 trials: 25
-started: 2026-12-15T03:12:39Z
-ended: 2026-12-15T03:12:54Z
+started: 2026-12-17T11:01:19Z
+ended: 2026-12-17T11:01:30Z
