@@ -113,3 +113,24 @@ TEST(LimbFile, AOneLinkLimbWithTwoPaddlesRunsThroughTheProtocolToAResult) {
 
 }  // namespace
 }  // namespace limbmpc::experiment
+
+namespace limbmpc::experiment {
+namespace {
+
+// The knee-and-heel support: two links, three paddles (the third under the
+// welded foot's heel, far below the shank's axis), at the paper's settings.
+TEST(ThreePaddleLeg, LiftsGoal2AtThePapersSettings) {
+  const Config config = load_config(LIMBMPC_SOURCE_DIR "/configs/leg_three_paddles.yaml");
+  ASSERT_EQ(config.paddles.size(), 3u);
+  const sim::Scene scene = load_scene(config);
+  const TrialResult r = run_trial(scene, config);
+  EXPECT_EQ(r.paddle_names, (std::vector<std::string>{"thigh", "shank", "shank_2"}));
+  EXPECT_TRUE(r.metrics.success) << r.metrics.failure;
+  EXPECT_LE(r.metrics.max_slip_cm, 1.5);
+  // Every paddle carries part of the leg at every recorded step (Eq. 13's floor, less a margin).
+  for (const StepRecord& s : r.steps)
+    for (Eigen::Index i = 0; i < 3; ++i) ASSERT_GT(s.normal_force[i], 1.0) << s.time << " paddle " << i;
+}
+
+}  // namespace
+}  // namespace limbmpc::experiment
