@@ -89,5 +89,5 @@ sweep:
         - {name: paper}
         - {name: f_break1, set: {controller.limits.f_break: 1}}
         - name: beyond
-          set: {controller.type: tracking_mpc, controller.velocity_gain: 3, protocol.path: planned, controller.limits.f_break: 1}
+          set: {controller.type: tracking_mpc, controller.tracking_mpc.velocity_gain: 9, protocol.path: planned, controller.limits.f_break: 1}
   group_by: controller

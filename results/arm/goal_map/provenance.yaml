@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: dcfb4291d9f06488d883a4a2c2b79b442a7e4d9a
+git_commit: 6458d4b4c27b5582610004b6a1dab7bf108902d7
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 10259
+pid: 3037
 threads: 2
 shard: 0/1
 sweep_hash: 6338d067a79f0147
 trials: 60
-started: 2026-12-15T08:03:23Z
-ended: 2026-12-15T08:04:02Z
+started: 2026-12-17T11:22:24Z
+ended: 2026-12-17T11:22:50Z
