@@ -65,25 +65,12 @@ void read_paddle(Reader r, const LimbDescription& limb, PaddleDescription& p) {
     r.fail("distance", "lies beyond the end of link '" + p.link + "'");
 }
 
-struct LimbSceneLoad {
-  const char* path;
-  char* error;
-  int error_size;
-  mjModel* model = nullptr;
-};
-void limb_scene_load(void* p) {
-  auto* c = static_cast<LimbSceneLoad*>(p);
-  c->model = mj_loadXML(c->path, nullptr, c->error, c->error_size);
-}
-
 // Every name the limb gives exists in its scene, of the right kind, nested
 // as a chain. Errors point at the limb file's key.
 void check_against_scene(const LimbDescription& limb, const Reader& top, const Positions& at) {
-  char error[1024] = "";
-  LimbSceneLoad call{limb.scene.c_str(), error, sizeof error};
-  guarded_call(limb_scene_load, &call);
-  if (call.model == nullptr) top.fail("scene", "MuJoCo could not load '" + limb.scene + "': " + error);
-  std::unique_ptr<mjModel, void (*)(mjModel*)> model(call.model, mj_deleteModel);
+  std::string error;
+  const ModelPtr model = load_mjcf(limb.scene, error);
+  if (!model) top.fail("scene", "MuJoCo could not load '" + limb.scene + "': " + error);
   const mjModel* m = model.get();
   const std::string scene = fs::path(limb.scene).filename().string();
   auto id = [&](const Reader& r, const std::string& key, mjtObj type, const std::string& name) {

@@ -74,12 +74,19 @@ void text_load_call(void* p) {
 
 }  // namespace
 
-Scene Scene::load(const std::string& path, const LimbDescription& limb) {
-  char error[1024] = "";
-  LoadCall call{path.c_str(), error, sizeof error};
+ModelPtr load_mjcf(const std::string& path, std::string& error) {
+  char text[1024] = "";
+  LoadCall call{path.c_str(), text, sizeof text};
   guarded_call(load_call, &call);
-  if (call.model == nullptr) throw std::runtime_error(path + ": MuJoCo could not load the scene: " + error);
-  return from_model(call.model, path, limb);
+  error = text;
+  return ModelPtr(call.model);
+}
+
+Scene Scene::load(const std::string& path, const LimbDescription& limb) {
+  std::string error;
+  ModelPtr model = load_mjcf(path, error);
+  if (!model) throw std::runtime_error(path + ": MuJoCo could not load the scene: " + error);
+  return from_model(model.release(), path, limb);
 }
 
 Scene Scene::from_text(const std::string& xml, const std::string& name, const LimbDescription& limb) {

@@ -76,6 +76,10 @@ class Scene {
   std::string path_;
 };
 
+// An MJCF file compiled inside a guarded call; null with MuJoCo's message
+// in `error` when it does not compile.
+ModelPtr load_mjcf(const std::string& path, std::string& error);
+
 // Where the built-in models are: $LIMBMPC_MODELS, else share/limbmpc/models
 // beside an installed binary, else the source tree's models/.
 std::string models_dir();
