@@ -59,7 +59,7 @@ endif()
 
 limbmpc_test(test_limb
   SOURCES limb/test_kinematics.cpp limb/test_gravity.cpp limb/test_linearisation.cpp limb/test_passive.cpp
-          limb/test_anthropometry.cpp
+          limb/test_anthropometry.cpp limb/test_holding_force.cpp
   DEPS limbmpc_limb)
 
 limbmpc_test(test_sim
@@ -72,7 +72,7 @@ limbmpc_test(test_mpc
 
 limbmpc_test(test_trial
   SOURCES experiment/test_trial.cpp experiment/test_path_planner.cpp experiment/follow_contacts_controller.cpp
-          experiment/test_arm_trial.cpp experiment/test_limb_file.cpp
+          experiment/test_arm_trial.cpp experiment/test_limb_file.cpp experiment/test_limb_sizes.cpp
   DEPS limbmpc_experiment)
 add_dependencies(test_trial limbmpc)
 

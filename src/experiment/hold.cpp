@@ -11,7 +11,7 @@ HoldResult hold_pose(const sim::Scene& scene, const Config& config, const HoldOp
   sim::World world(scene, world_config(config));
   const limb::JointVector pose = limb::joint_vector(o.q);
   world.set_limb_pose(pose);
-  const Placement placed = place_paddles(world);
+  const Placement placed = place_paddles(world, config.controller.mpc.limits.f_break);
   const double dt = world.model()->opt.timestep;
   const long settle_steps = std::lround(o.settle / dt), steps = std::lround(o.seconds / dt);
   for (long k = 0; k < settle_steps; ++k) world.step();

@@ -87,7 +87,7 @@ limb::LimbParams simulated_leg(sim::World& world) {
   return p;
 }
 
-Placement place_paddles(sim::World& world) {
+Placement place_paddles(sim::World& world, double min_push) {
   mjData* d = world.data();
   const sim::SceneIds& ids = world.scene().ids();
   Placement out;
@@ -96,7 +96,7 @@ Placement place_paddles(sim::World& world) {
   const limb::LimbModel leg(out.true_leg);
   limb::JointVector q(ids.link_count());
   for (int k = 0; k < ids.link_count(); ++k) q[k] = sim::link_angle(d, ids.links[k]);
-  out.predicted_force = limb::normal_holding_force(leg, q);
+  out.predicted_force = limb::normal_holding_force(leg, q, min_push);
   const limb::ContactVector points = leg.contact_points(q);
   const limb::ContactVector normals = leg.contact_normals(q);
   for (int i = 0; i < ids.paddle_count(); ++i) {
@@ -109,6 +109,7 @@ Placement place_paddles(sim::World& world) {
     const limb::Vec2 f = out.predicted_force.segment<2>(2 * i);
     world.controller().set_equilibrium(i, centre + world.config().gains[i].stiffness.partialPivLu().solve(f));
   }
+  world.set_pitch_targets(q);
   world.forward();
   return out;
 }

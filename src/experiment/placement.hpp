@@ -28,7 +28,10 @@ struct Placement {
 // Places each paddle against the leg's underside at its distance along the
 // link, aligned with the link, and sets its equilibrium so that the
 // impedance force holds the leg there (normal forces only, from the planar
-// model of the simulated leg). Call after World::set_limb_pose.
-Placement place_paddles(sim::World& world);
+// model of the simulated leg). With more paddles than links the balance is
+// not unique: each paddle then presses with at least min_push where that is
+// possible (limb::normal_holding_force; the trial passes the MPC's f_break),
+// so that no paddle starts unloaded. Call after World::set_limb_pose.
+Placement place_paddles(sim::World& world, double min_push = 0.0);
 
 }  // namespace limbmpc::experiment

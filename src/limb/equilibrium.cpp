@@ -3,6 +3,8 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 
+#include <limits>
+
 namespace limbmpc::limb {
 
 JointVector equilibrium_residual(const LimbModel& model, const ContactVector& x_eq,
@@ -67,15 +69,62 @@ ContactVector minimum_norm_holding_force(const LimbModel& model, const JointVect
       JointVector(model.gravity(q) + model.passive(q)));
 }
 
-ContactVector normal_holding_force(const LimbModel& model, const JointVector& q) {
+namespace {
+
+using PushMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxContacts>;
+using PushScalars = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContacts, 1>;
+
+// The least-norm lambda >= 0 with push * lambda = load, by trying every
+// support: the optimum's positive entries are the least-norm solution on its
+// own support, so the best consistent, non-negative candidate over all
+// 2^n - 1 supports is exact (n <= kMaxContacts = 6: at most 63 small solves).
+// Returns false when no push-only balance exists.
+bool least_norm_push_only(const PushMatrix& push, const JointVector& load, PushScalars& lambda) {
+  const int n = static_cast<int>(push.cols());
+  const double tolerance = 1e-9 * (1.0 + load.norm());
+  double best = std::numeric_limits<double>::infinity();
+  for (unsigned support = 1; support < (1u << n); ++support) {
+    int width = 0;
+    for (int i = 0; i < n; ++i)
+      if (support & (1u << i)) ++width;
+    PushMatrix columns(push.rows(), width);
+    for (int i = 0, c = 0; i < n; ++i)
+      if (support & (1u << i)) columns.col(c++) = push.col(i);
+    const PushScalars part = columns.completeOrthogonalDecomposition().solve(load);
+    if ((columns * part - load).norm() > tolerance || part.minCoeff() < 0.0) continue;
+    if (part.squaredNorm() >= best) continue;
+    best = part.squaredNorm();
+    lambda.setZero(n);
+    for (int i = 0, c = 0; i < n; ++i)
+      if (support & (1u << i)) lambda[i] = part[c++];
+  }
+  return best < std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+ContactVector normal_holding_force(const LimbModel& model, const JointVector& q, double min_push) {
   const ContactJacobian jac = model.contact_jacobian(q);
   const ContactVector normals = model.contact_normals(q);
   const int n = model.contacts();
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJoints, kMaxContacts> push(model.joints(), n);
+  PushMatrix push(model.joints(), n);
   for (int i = 0; i < n; ++i)
     push.col(i) = -jac.middleRows<2>(kContactDim * i).transpose() * normals.segment<2>(kContactDim * i);
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContacts, 1> lambda =
-      push.completeOrthogonalDecomposition().solve(JointVector(model.gravity(q) + model.passive(q)));
+  const JointVector load = model.gravity(q) + model.passive(q);
+  PushScalars lambda = push.completeOrthogonalDecomposition().solve(load);
+  // With more contacts than joints the least-norm balance may pull on one
+  // contact (or leave it unloaded) although other balances push on every
+  // one (a heel paddle under a two-link leg): prefer the least-norm balance
+  // that pushes at least min_push on each, then one that only pushes. With
+  // neither, keep the pulling one, so that callers can say a contact must pull.
+  if (lambda.minCoeff() < min_push && n > model.joints()) {
+    PushScalars excess;
+    const JointVector floor_load = load - push * PushScalars::Constant(n, min_push);
+    if (min_push > 0.0 && least_norm_push_only(push, floor_load, excess))
+      lambda = excess + PushScalars::Constant(n, min_push);
+    else if (lambda.minCoeff() < 0.0 && least_norm_push_only(push, load, excess))
+      lambda = excess;
+  }
   ContactVector f(model.contact_rows());
   for (int i = 0; i < n; ++i) f.segment<2>(kContactDim * i) = -lambda[i] * normals.segment<2>(kContactDim * i);
   return f;

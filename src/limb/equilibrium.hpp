@@ -39,8 +39,13 @@ ContactVector minimum_norm_holding_force(const LimbModel& model, const JointVect
 
 // Forces that push along each contact's inward normal only (no friction
 // needed): f_i = -lambda_i n_i with sum J_i'f_i = g + h, the smallest such
-// lambda in the least-squares sense. This is how the paddles are placed.
-ContactVector normal_holding_force(const LimbModel& model, const JointVector& q);
+// lambda in the least-squares sense. With more contacts than joints, when
+// that lambda has an entry below min_push (N): the balance with every
+// lambda_i >= min_push whose excess over it is smallest, if there is one,
+// else the smallest with lambda >= 0, if there is one. A negative lambda
+// left in the result means no contact set can hold q by pushing alone. This
+// is how the paddles are placed (min_push: the MPC's f_break, Eq. 13).
+ContactVector normal_holding_force(const LimbModel& model, const JointVector& q, double min_push = 0.0);
 
 // Equilibrium positions that hold the limb at q with contact forces f:
 // x_eq = x(q) + K^-1 f. Used to place the paddles.
