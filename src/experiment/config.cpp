@@ -67,6 +67,11 @@ int link_index(const std::vector<limb::LinkParams>& links, const std::string& na
   return -1;
 }
 
+// A wrist's spring is explicit too: k h^2 <= I keeps it well inside its
+// stability limit; I = 0.0019 kg m^2 is every shipped paddle's pitch
+// inertia (models/*.xml), so at the 1 ms timestep k <= ~1900 N m/rad.
+constexpr double kMaxPitchStiffness = 1000.0;  // N m/rad
+
 void read_paddles(Reader& top, const LegConfig& leg, const sim::LimbDescription& limb,
                   std::vector<PaddleConfig>& paddles) {
   if (!top.has("paddles")) {
@@ -76,10 +81,14 @@ void read_paddles(Reader& top, const LegConfig& leg, const sim::LimbDescription&
     for (Reader item : top.list_of_maps("paddles")) {
       PaddleConfig p;
       item.read("link", p.link);
+      item.read("label", p.label);
+      if (item.has("label") && !sim::valid_paddle_label(p.label))
+        item.fail("label", "'" + p.label + "' is not a label (a lower-case letter, then letters, digits or '_')");
       item.read("distance", p.distance, Range::non_negative());
       item.read("stiffness", p.stiffness, Range::positive());
       item.read("damping", p.damping, Range::non_negative());
       item.read("radius", p.radius, Range::non_negative());
+      item.read("pitch_stiffness", p.pitch_stiffness, Range::closed(0.0, kMaxPitchStiffness));
       item.done();
       const int k = link_index(leg.links, p.link);
       if (k < 0) item.fail("link", "names no link of leg.links ('" + p.link + "')");
@@ -92,6 +101,15 @@ void read_paddles(Reader& top, const LegConfig& leg, const sim::LimbDescription&
     if (static_cast<int>(paddles.size()) != limb.paddle_count())
       top.fail("paddles", "the " + limb.name + "'s scene has " + std::to_string(limb.paddle_count()) +
                               " paddles; " + std::to_string(paddles.size()) + " were given");
+  }
+  {
+    std::vector<std::string> links, labels;
+    for (const auto& p : paddles) links.push_back(p.link), labels.push_back(p.label);
+    const std::vector<std::string> names = sim::paddle_labels(links, labels);
+    for (std::size_t i = 0; i < names.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (names[i] == names[j])
+          top.fail("paddles", "two paddles would both be called '" + names[i] + "': give one a label");
   }
   // The defaults name thigh and shank; a user-defined leg must keep them valid.
   for (const auto& p : paddles) {
@@ -529,7 +547,8 @@ LimbDefaults limb_defaults(const std::string& limb) {
   const sim::LimbDescription* d = sim::find_limb(limb);
   if (d == nullptr) throw std::invalid_argument("limb '" + limb + "' is not one of " + sim::limb_names());
   LimbDefaults out;
-  for (const auto& p : d->paddles) out.paddles.push_back({p.link, p.distance, p.stiffness, p.damping, p.radius});
+  for (const auto& p : d->paddles)
+    out.paddles.push_back({p.link, p.distance, p.stiffness, p.damping, p.radius, p.label, p.pitch_stiffness});
   out.start = d->start;
   out.goal = d->goal;
   for (const auto& l : d->links) out.joint_limits.push_back(l.limits);
@@ -749,9 +768,9 @@ Config parse_config(const std::string& text, const std::string& name, const std:
 }
 
 std::vector<std::string> paddle_names(const Config& config) {
-  std::vector<std::string> links;
-  for (const auto& p : config.paddles) links.push_back(p.link);
-  return sim::paddle_labels(links);
+  std::vector<std::string> links, labels;
+  for (const auto& p : config.paddles) links.push_back(p.link), labels.push_back(p.label);
+  return sim::paddle_labels(links, labels);
 }
 
 limb::LimbParams world_limb(const Config& config) {

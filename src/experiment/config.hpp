@@ -39,6 +39,9 @@ struct PaddleConfig {
   double damping = 600.0;    // N s/m, D = d I (Eq. 23)
   // m below the link axis in the controller's model; NaN: the link's radius.
   double radius = std::numeric_limits<double>::quiet_NaN();
+  std::string label{};       // its name in columns and messages; "": from its link
+  // N m/rad: a wrist turning the paddle with its link (sim/impedance.hpp); 0: a free hinge (the paper's).
+  double pitch_stiffness = 0.0;
 };
 
 // The controller's own model of the leg: the simulated leg scaled, so that

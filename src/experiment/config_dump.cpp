@@ -172,8 +172,10 @@ std::string dump(const Config& c, bool derived) {
       << (l.reach > 0.0 ? ", reach: " + n(l.reach) : std::string()) << "}\n";
   s << "paddles:\n";
   for (const auto& pd : c.paddles)
-    s << "  - {link: " << quote(pd.link) << ", distance: " << n(pd.distance) << ", stiffness: " << n(pd.stiffness)
+    s << "  - {link: " << quote(pd.link) << (pd.label.empty() ? std::string() : ", label: " + quote(pd.label))
+      << ", distance: " << n(pd.distance) << ", stiffness: " << n(pd.stiffness)
       << ", damping: " << n(pd.damping) << (std::isnan(pd.radius) ? std::string() : ", radius: " + n(pd.radius))
+      << (pd.pitch_stiffness > 0.0 ? ", pitch_stiffness: " + n(pd.pitch_stiffness) : std::string())
       << "}\n";
   s << "model:\n"
     << "  gravity_form: " << limb::to_string(c.model.gravity_form) << "\n"

@@ -52,10 +52,12 @@ void read_link(Reader r, LinkDescription& link) {
 void read_paddle(Reader r, const LimbDescription& limb, PaddleDescription& p) {
   r.read("body", p.body);
   r.read("link", p.link);
+  r.read("label", p.label);
   r.read("distance", p.distance, Range::non_negative());
   r.read("stiffness", p.stiffness, Range::positive());
   r.read("damping", p.damping, Range::non_negative());
   r.read("radius", p.radius, Range::non_negative());
+  r.read("pitch_stiffness", p.pitch_stiffness, Range::closed(0.0, 1000.0));
   r.done();
   for (const char* key : {"body", "link", "distance"})
     if (!r.has(key)) r.fail(key, "is required");
@@ -63,6 +65,8 @@ void read_paddle(Reader r, const LimbDescription& limb, PaddleDescription& p) {
   if (k < 0) r.fail("link", "names no link of this limb ('" + p.link + "'; it has " + limb.link_list() + ")");
   if (p.distance > limb.links[k].nominal.contact_reach())
     r.fail("distance", "lies beyond the end of link '" + p.link + "'");
+  if (r.has("label") && !valid_paddle_label(p.label))
+    r.fail("label", "'" + p.label + "' is not a label (a lower-case letter, then letters, digits or '_')");
 }
 
 // Every name the limb gives exists in its scene, of the right kind, nested
@@ -158,6 +162,16 @@ std::shared_ptr<const LimbDescription> read_limb_file(const std::string& path) {
     at.paddles.push_back(item);
   }
   if (d.paddles.empty()) top.fail("paddles", "needs at least one paddle");
+  {
+    std::vector<std::string> links, labels;
+    for (const auto& p : d.paddles) links.push_back(p.link), labels.push_back(p.label);
+    const std::vector<std::string> names = paddle_labels(links, labels);
+    for (std::size_t i = 0; i < names.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (names[i] == names[j])
+          at.paddles[i].fail(d.paddles[i].label.empty() ? "link" : "label",
+                             "two paddles would both be called '" + names[i] + "': give one a label");
+  }
   if (d.paddle_count() > limb::kMaxContacts)
     top.fail("paddles", "at most " + std::to_string(limb::kMaxContacts) + " paddles are supported");
   const std::size_t m = d.links.size();
@@ -242,14 +256,28 @@ std::string LimbDescription::link_list() const {
   return out;
 }
 
-std::vector<std::string> paddle_labels(const std::vector<std::string>& paddle_links) {
+std::vector<std::string> paddle_labels(const std::vector<std::string>& paddle_links,
+                                       const std::vector<std::string>& labels) {
   std::vector<std::string> out;
   for (std::size_t i = 0; i < paddle_links.size(); ++i) {
+    if (i < labels.size() && !labels[i].empty()) {
+      out.push_back(labels[i]);
+      continue;
+    }
     const std::string& link = paddle_links[i];
-    const auto before = std::count(paddle_links.begin(), paddle_links.begin() + static_cast<long>(i), link);
+    long before = 0;
+    for (std::size_t j = 0; j < i; ++j)
+      before += paddle_links[j] == link && (j >= labels.size() || labels[j].empty());
     out.push_back(before == 0 ? link : link + "_" + std::to_string(before + 1));
   }
   return out;
+}
+
+bool valid_paddle_label(const std::string& label) {
+  if (label.empty() || label.size() > 32) return false;
+  for (const char c : label)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  return label[0] >= 'a' && label[0] <= 'z';
 }
 
 std::shared_ptr<const LimbDescription> load_limb_file(const std::string& path) {

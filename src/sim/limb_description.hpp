@@ -41,8 +41,11 @@ struct LinkDescription {
 struct PaddleDescription {
   std::string body;        // paddle_thigh: its body, geom and joints <body>_x, _z, _pitch
   std::string link;        // the link it supports, by name
+  // Its name in columns and messages (fn_heel, "heel paddle"); "": from its link.
+  std::string label;
   double distance = 0.0;   // m from that link's joint
   double stiffness = 1000.0, damping = 600.0;  // N/m, N s/m (Eq. 23)
+  double pitch_stiffness = 0.0;  // N m/rad: a wrist turning it with its link (sim/impedance.hpp); 0: none
   // m below the link axis the controller's model puts this contact; NaN:
   // the link's radius (a heel paddle under a lumped shank needs its own).
   double radius = std::numeric_limits<double>::quiet_NaN();
@@ -77,10 +80,14 @@ struct LimbDescription {
   std::string link_list() const;
 };
 
-// Paddles' labels in messages and records, from the links they support:
-// the link's name, with its position among that link's paddles when it has
-// more than one ({thigh, shank, shank} gives thigh, shank, shank_2).
-std::vector<std::string> paddle_labels(const std::vector<std::string>& paddle_links);
+// Paddles' labels in messages and records: each paddle's own label where it
+// has one, else the link's name, with its position among that link's
+// unlabelled paddles when there are more ({thigh, shank, shank} gives thigh,
+// shank, shank_2). `labels` is empty or one entry ("" for none) per paddle.
+std::vector<std::string> paddle_labels(const std::vector<std::string>& paddle_links,
+                                       const std::vector<std::string>& labels = {});
+// Whether a label can name columns and files: lower-case letters, digits, '_'.
+bool valid_paddle_label(const std::string& label);
 
 // A limb file, checked against its scene (every body, joint and geom it
 // names exists, the links nest in order). Throws yaml::ConfigError naming

@@ -82,6 +82,26 @@ TEST(LimbFile, AGoalOfTheWrongLengthIsRefused) {
   EXPECT_NE(e.find("protocol.goal: expected 1 numbers"), std::string::npos) << e;
 }
 
+TEST(LimbFile, APaddleLabelThatIsNoWordOrNamesTwoPaddlesIsRefused) {
+  TempDir dir;
+  std::string limb = one_link_limb();
+  limb.replace(limb.find("link: thigh, distance: 0.4"), 11, "link: thigh, label: Heel!");
+  write(dir.path / "bad.limb.yaml", limb);
+  write(dir.path / "c.yaml", "limb: bad.limb.yaml\n");
+  std::string e = error_of(dir.path / "c.yaml");
+  EXPECT_NE(e.find("bad.limb.yaml:16:"), std::string::npos) << e;
+  EXPECT_NE(e.find("paddles[1].label: 'Heel!' is not a label"), std::string::npos) << e;
+
+  limb = one_link_limb();
+  // The second, unlabelled paddle on the thigh would be "thigh" too.
+  limb.replace(limb.find("link: thigh, distance: 0.2"), 11, "link: thigh, label: thigh");
+  write(dir.path / "twice.limb.yaml", limb);
+  write(dir.path / "c2.yaml", "limb: twice.limb.yaml\n");
+  e = error_of(dir.path / "c2.yaml");
+  EXPECT_NE(e.find("twice.limb.yaml:16:"), std::string::npos) << e;
+  EXPECT_NE(e.find("paddles[1].link: two paddles would both be called 'thigh'"), std::string::npos) << e;
+}
+
 // The whole protocol runs for a one-link limb and ends in a result whose
 // records are sized from it. (This limb, its shin hanging free at the knee,
 // loses the thigh paddle while settling: the result says so.)
@@ -124,7 +144,7 @@ TEST(ThreePaddleLeg, LiftsGoal2AtThePapersSettings) {
   ASSERT_EQ(config.paddles.size(), 3u);
   const sim::Scene scene = load_scene(config);
   const TrialResult r = run_trial(scene, config);
-  EXPECT_EQ(r.paddle_names, (std::vector<std::string>{"thigh", "shank", "shank_2"}));
+  EXPECT_EQ(r.paddle_names, (std::vector<std::string>{"thigh", "shank", "heel"}));
   EXPECT_TRUE(r.metrics.success) << r.metrics.failure;
   EXPECT_LE(r.metrics.max_slip_cm, 1.5);
   // Every paddle carries part of the leg at every recorded step (Eq. 13's floor, less a margin).
