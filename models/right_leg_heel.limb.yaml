@@ -23,7 +23,9 @@ distal: {body: r_foot}
 paddles:
   - {body: paddle_thigh, link: thigh, distance: 0.2, stiffness: 1000, damping: 600}
   - {body: paddle_shank, link: shank, distance: 0.198, stiffness: 1000, damping: 600}
-  # Under the heel: the foot ellipsoid's lowest point, 0.074 m below the shin's axis.
-  - {body: paddle_heel, link: shank, distance: 0.473, stiffness: 1000, damping: 600, radius: 0.074}
+  # Under the heel: the foot ellipsoid's lowest point, 0.074 m below the shin's axis. Its
+  # wrist (pitch_stiffness, N m/rad) turns it with the shank (models/README.md, "Wrists").
+  - {body: paddle_heel, link: shank, label: heel, distance: 0.473, stiffness: 1000, damping: 600, radius: 0.074,
+     pitch_stiffness: 10}
 start: [0.2, -0.1]
 goal: [0.628, 0.385]

@@ -93,7 +93,7 @@ class TrialRunner {
     }
 
     world_.set_limb_pose(start);
-    const Placement placement = place_paddles(world_);
+    const Placement placement = place_paddles(world_, config_.controller.mpc.limits.f_break);
     // Can paddles that only push hold the limb still at the goal? The static
     // balance of the limb MuJoCo simulates (as the placement reads it) says
     // which normal force each must press with; a negative one is a pull (a
@@ -247,6 +247,7 @@ class TrialRunner {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int i = 0; i < n_paddles(); ++i)
       world_.controller().set_equilibrium(i, world_.controller().equilibrium(i) + step_.dx_eq.segment<2>(2 * i));
+    world_.set_pitch_targets(state_.q);  // wrists turn with the links the robot senses
     TrialMetrics& m = out.metrics;
     streak_ = step_.kind == mpc::StepKind::hard ? 0 : streak_ + 1;
     if (!record) return streak_ < config_.controller.infeasible_streak;

@@ -29,6 +29,7 @@ sim::WorldConfig world_config(const Config& config) {
     g.stiffness = limb::Mat2::Identity() * p.stiffness;
     g.damping = limb::Mat2::Identity() * p.damping;
     g.hinge_damping = config.scene.paddle_hinge_damping;
+    g.pitch_stiffness = p.pitch_stiffness;
     w.gains.push_back(g);
     w.paddle_link.push_back(link);
     w.paddle_distance.push_back(p.distance);

@@ -12,6 +12,7 @@ ImpedanceController::ImpedanceController(const Scene& scene, const std::vector<P
                                 " paddles; gains were given for " + std::to_string(gains_.size()));
   gravity_ = -scene.model()->opt.gravity[2];
   for (const PaddleIds& p : ids_.paddles) x_eq_.emplace_back(p.origin[0], p.origin[2]);
+  pitch_target_.assign(ids_.paddles.size(), 0.0);
 }
 
 void ImpedanceController::configure(mjModel* m) {
@@ -39,6 +40,9 @@ void ImpedanceController::apply(const mjModel*, mjData* d) const {
     // world clears it once per step.
     d->qfrc_applied[p.dof_x] += f.x();
     d->qfrc_applied[p.dof_z] += f.y();
+    // Explicit, like the slides' spring: stable while k h^2 << I (config.cpp).
+    if (gains_[i].pitch_stiffness > 0.0)
+      d->qfrc_applied[p.dof_pitch] += gains_[i].pitch_stiffness * (pitch_target_[i] - d->qpos[p.qpos_pitch]);
   }
 }
 

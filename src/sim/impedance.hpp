@@ -7,6 +7,12 @@
 // as the hinge's dof_damping, which its Euler integrator treats implicitly:
 // applied explicitly it would be unstable, since d dt / I = 20 x 0.001 /
 // 0.0019 ~ 10 for the 1 kg, 0.15 m paddle at 1 kHz.
+//
+// A paddle may also have a wrist that turns it with its link: a spring of
+// pitch_stiffness toward a pitch target (the link's angle as the robot knows
+// it, set at the control rate). The paper's paddles have none (0: the hinge
+// turns only as the contact turns it). On a sharply curved surface, a heel,
+// a free paddle rolls: one point contact leaves its angle undetermined.
 #pragma once
 
 #include <vector>
@@ -20,6 +26,7 @@ struct PaddleGains {
   limb::Mat2 stiffness = limb::Mat2::Identity() * 1000.0;  // N/m
   limb::Mat2 damping = limb::Mat2::Identity() * 600.0;     // N s/m
   double hinge_damping = 20.0;                             // N m s/rad
+  double pitch_stiffness = 0.0;                            // N m/rad toward the pitch target; 0: none
 };
 
 class ImpedanceController {
@@ -38,6 +45,9 @@ class ImpedanceController {
   limb::Vec2 paddle_velocity(const mjData* d, int i) const;
   const limb::Vec2& equilibrium(int i) const { return x_eq_[i]; }
   void set_equilibrium(int i, const limb::Vec2& x_eq) { x_eq_[i] = x_eq; }
+  // The angle (rad, about the hinge's axis) a paddle with a wrist turns to.
+  void set_pitch_target(int i, double angle) { pitch_target_[i] = angle; }
+  double pitch_target(int i) const { return pitch_target_[i]; }
   const PaddleGains& gains(int i) const { return gains_[i]; }
   int paddles() const { return static_cast<int>(gains_.size()); }
 
@@ -45,6 +55,7 @@ class ImpedanceController {
   const SceneIds& ids_;
   std::vector<PaddleGains> gains_;
   std::vector<limb::Vec2> x_eq_;
+  std::vector<double> pitch_target_;
   double gravity_ = 9.81;
 };
 

@@ -174,6 +174,11 @@ void World::measure(Measurement& out) {
   sensor_.read(model_.get(), data_.get(), out);
 }
 
+void World::set_pitch_targets(const limb::JointVector& link_angles) {
+  for (int i = 0; i < controller_.paddles(); ++i)
+    controller_.set_pitch_target(i, link_angles[config_.paddle_link[i]]);
+}
+
 void World::reset_reference() {
   forward();
   sensor_.set_reference(model_.get(), data_.get());

@@ -58,6 +58,9 @@ class World {
   void measure(Measurement& out);
   void forward();           // mj_forward, guarded
   void reset_reference();  // slip and trunk displacement count from now
+  // Each paddle's wrist turns it to the angle of its link in `link_angles`
+  // (absolute, one per link): a no-op for paddles without a wrist.
+  void set_pitch_targets(const limb::JointVector& link_angles);
 
   // The first MuJoCo warning raised while stepping ("" if none), e.g.
   // "MuJoCo warning: constraint buffer full (...)": the simulation is no
