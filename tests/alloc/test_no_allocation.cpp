@@ -174,3 +174,37 @@ TEST(NoAllocation, TheOneKilohertzLoopOfTheArm) {
 
 }  // namespace
 }  // namespace limbmpc
+
+namespace limbmpc {
+namespace {
+
+// Limbs of another size than the paper's: three paddles on two links, and
+// three links (the ankle articulated) on three paddles. The loop and the
+// controller's linearisation of each.
+TEST(NoAllocation, TheOneKilohertzLoopAndTheModelOfTheThreePaddleAndThreeLinkLegs) {
+  for (const char* text : {"limb: right_leg_heel\n", "limb: right_leg_three_links\n"}) {
+    const experiment::Config config = experiment::parse_config(text, "alloc.yaml");
+    ASSERT_EQ(config.paddles.size(), 3u) << text;
+    const sim::Scene scene = experiment::load_scene(config);
+    sim::World world(scene, experiment::world_config(config));
+    world.set_limb_pose(limb::joint_vector(config.protocol.start));
+    experiment::place_paddles(world);
+    sim::Measurement reading;
+    world.step(&reading);
+    testing::CountAllocations counter;
+    for (int k = 0; k < 2000; ++k) world.step(&reading);
+    EXPECT_EQ(counter.count(), 0) << text;
+    for (int i = 0; i < 3; ++i) EXPECT_GT(reading.paddles[i].contacts, 0) << text << " paddle " << i;
+
+    const limb::LimbModel model(experiment::controller_limb(config));
+    const limb::JointVector q = limb::joint_vector(config.protocol.start);
+    double sum = limb::linearise(model, q).dq_dxeq(0, 0);
+    testing::CountAllocations model_counter;
+    for (int k = 0; k < 100; ++k) sum += limb::linearise(model, q).dq_dxeq(0, 0);
+    EXPECT_EQ(model_counter.count(), 0) << text;
+    EXPECT_TRUE(std::isfinite(sum));
+  }
+}
+
+}  // namespace
+}  // namespace limbmpc
