@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <map>
 #include <set>
@@ -13,11 +14,47 @@
 #include "common/number_format.hpp"
 #include "experiment/manifest.hpp"
 #include "experiment/trial_output.hpp"
+#include "sim/limb_description.hpp"
+
+#include <yaml-cpp/yaml.h>
 
 namespace limbmpc::experiment {
 namespace {
 
 namespace fs = std::filesystem;
+
+// What table.md's legend says of the criteria: the run's own limb and
+// thresholds (its resolved config.yaml), the paper's where it has none.
+struct Legend {
+  std::string noun = "leg";
+  double goal_threshold = 0.01;  // rad
+  double max_slip = 0.015;       // m
+  double hold_time = 5.0;        // s
+};
+
+// 1.5, not 1.5000000000000002 (100 x 0.015).
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+Legend legend_of(const fs::path& run_dir) {
+  Legend legend;
+  const fs::path file = run_dir / "config.yaml";
+  if (!fs::exists(file)) return legend;
+  try {
+    const YAML::Node c = YAML::LoadFile(file.string());
+    if (c["limb"])
+      if (const sim::LimbDescription* limb = sim::find_limb(c["limb"].as<std::string>())) legend.noun = limb->noun;
+    if (c["protocol"]["q_thresh_goal"]) legend.goal_threshold = c["protocol"]["q_thresh_goal"].as<double>();
+    if (c["protocol"]["hold_time"]) legend.hold_time = c["protocol"]["hold_time"].as<double>();
+    if (c["metrics"]["max_slip"]) legend.max_slip = c["metrics"]["max_slip"].as<double>();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file.string() + ": cannot read the run's config for the table's legend: " + e.what());
+  }
+  return legend;
+}
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -138,7 +175,7 @@ void collect(const fs::path& dir, const Manifest& manifest, std::map<int, Found>
 }
 
 void write_table(const Manifest& manifest, const std::map<int, Found>& found, const std::vector<std::string>& commits,
-                 const fs::path& out) {
+                 const Legend& legend, const fs::path& out) {
   // The shape of the paper's Table I; means and SDs over successful trials.
   std::vector<std::string> group_order;
   std::map<std::string, std::vector<const Json*>> rows;
@@ -189,9 +226,11 @@ void write_table(const Manifest& manifest, const std::map<int, Found>& found, co
        << fixed(force.sd(), 2) << " | " << fixed(force.max(), 2) << " | " << fixed(time_to_goal.mean(), 1) << " ± "
        << fixed(time_to_goal.sd(), 1) << " |\n";
   }
-  md << "\nSuccess as the paper defines it (Sec. IV-E): the goal, then the start, each reached within 0.01 rad in\n"
-        "less than T, and no paddle slipping more than 1.5 cm. Held: trials whose 5 s hold at the goal (at the start)\n"
-        "completed, not a criterion. Unreachable: the goal pose puts the leg into the platform (not run, not a\n"
+  md << "\nSuccess as the paper defines it (Sec. IV-E): the goal, then the start, each reached within "
+     << short_number(legend.goal_threshold) << " rad in\nless than T, and no paddle slipping more than "
+     << short_number(100.0 * legend.max_slip) << " cm. Held: trials whose " << short_number(legend.hold_time)
+     << " s hold at the goal (at the start)\ncompleted, not a criterion. Unreachable: the goal pose puts the "
+     << legend.noun << " into the platform (not run, not a\n"
         "success). Means ± sample SD over the successful trials of each group (as the paper's Table I); a metric\n"
         "that is not a number in a trial (an R² of a joint that did not move) is left out.\n";
   write_file_atomically(out / "table.csv", tcsv.str());
@@ -300,7 +339,7 @@ ReportResult write_report(const std::vector<fs::path>& dirs, const fs::path& out
 
   result.grouped = std::any_of(manifest.trials.begin(), manifest.trials.end(),
                                [](const TrialIdentity& t) { return !t.group.empty(); });
-  if (result.grouped) write_table(manifest, found, result.commits, out);
+  if (result.grouped) write_table(manifest, found, result.commits, legend_of(dirs.front()), out);
 
   if (!stale.empty())
     std::cerr << "limbmpc report: " << stale.size() << " stale trial folder(s) left out of the tables (see "
