@@ -137,6 +137,16 @@ TEST(LimbFile, AOneLinkLimbWithTwoPaddlesRunsThroughTheProtocolToAResult) {
 namespace limbmpc::experiment {
 namespace {
 
+// The same leg at the paper's Goal 1, which it lifts only with the heel
+// paddle's wrist (models/README.md, "Wrists").
+TEST(ThreePaddleLeg, LiftsGoal1AtThePapersSettings) {
+  const Config config = load_config(LIMBMPC_SOURCE_DIR "/configs/leg_three_paddles.yaml", {"protocol.goal=[0.628,0.385]"});
+  const sim::Scene scene = load_scene(config);
+  const TrialResult r = run_trial(scene, config);
+  EXPECT_TRUE(r.metrics.success) << r.metrics.failure;
+  EXPECT_LE(r.metrics.max_slip_cm, 1.5);
+}
+
 // The knee-and-heel support: two links, three paddles (the third under the
 // welded foot's heel, far below the shank's axis), at the paper's settings.
 TEST(ThreePaddleLeg, LiftsGoal2AtThePapersSettings) {
