@@ -4,7 +4,8 @@
 # results/ is not touched) and compares every file with the committed
 # results/<folder>/ byte for byte (scripts/lib/compare_trees.py), less what
 # records the commit, the host, the date or the time taken: timing.csv,
-# wall_time.json, wall_time.txt, provenance.yaml and processes/ are left out,
+# wall_time.json, wall_time.txt, provenance.yaml, processes/ and runs/ (a
+# study's uncommitted run folders, results/limbs/runs) are left out,
 # and the git_commit, git_dirty, commits and physics_us_per_step entries of
 # JSON and CSV files are taken out before comparing. Lists what differs
 # (files, then the first differing numbers of each) and exits 1 if anything
@@ -52,7 +53,7 @@ for study in "$@"; do
     if ! /usr/bin/python3 scripts/lib/compare_trees.py "results/$f" "$scratch/$f" "${only[@]}" \
         --label-a committed --label-b fresh --details 8 \
         --skip-file timing.csv --skip-file wall_time.json --skip-file wall_time.txt \
-        --skip-file provenance.yaml --skip-dir processes \
+        --skip-file provenance.yaml --skip-dir processes --skip-dir runs \
         --skip-key git_commit --skip-key git_dirty --skip-key commits --skip-key physics_us_per_step; then
       [ "$status" -eq 0 ] && status=1
     fi
