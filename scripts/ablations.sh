@@ -34,4 +34,5 @@ end=$(date +%s)
   cat "$out/goals/table.md"
 } > "$out/ablations.md"
 limbmpc_write_wall_time "$out/wall_time.txt" studies $((end - start))
+"$py" scripts/study_reports.py ablations "$out"  # README.md: every number from the files above
 cat "$out/ablations.md" "$out/wall_time.txt"

@@ -34,4 +34,5 @@ end=$(date +%s)
 
 "$py" scripts/plot_arm.py "$out"
 limbmpc_write_wall_time "$out/wall_time.txt" studies $((end - start))
+"$py" scripts/study_reports.py arm "$out"  # README.md: every number from the files above
 cat "$out/goal_map.md" "$out/table1.md" "$out/wall_time.txt"

@@ -5,6 +5,8 @@
 # results/<folder>/ byte for byte (scripts/lib/compare_trees.py), less what
 # records the commit, the host, the date or the time taken: timing.csv,
 # wall_time.json, wall_time.txt, provenance.yaml and processes/ are left out,
+# and so is each study's README.md (it quotes commits and wall times; that it
+# is the one its files give is scripts/check_reports.sh's check),
 # and the git_commit, git_dirty, commits and physics_us_per_step entries of
 # JSON and CSV files are taken out before comparing. Lists what differs
 # (files, then the first differing numbers of each) and exits 1 if anything
@@ -52,7 +54,7 @@ for study in "$@"; do
     if ! /usr/bin/python3 scripts/lib/compare_trees.py "results/$f" "$scratch/$f" "${only[@]}" \
         --label-a committed --label-b fresh --details 8 \
         --skip-file timing.csv --skip-file wall_time.json --skip-file wall_time.txt \
-        --skip-file provenance.yaml --skip-dir processes \
+        --skip-file provenance.yaml --skip-file README.md --skip-dir processes \
         --skip-key git_commit --skip-key git_dirty --skip-key commits --skip-key physics_us_per_step; then
       [ "$status" -eq 0 ] && status=1
     fi

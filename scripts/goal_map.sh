@@ -26,4 +26,5 @@ end=$(date +%s)
 "$py" scripts/paper_tables.py "$out"
 "$py" scripts/plot_fig4.py "$out/fig4.csv" "$out/fig4.png" "limbmpc beyond_paper: the paper's 25 goals"
 limbmpc_write_wall_time "$out/wall_time.txt" studies $((end - start))
+"$py" scripts/study_reports.py beyond "$out"  # README.md: every number from the files above
 cat "$out/goal_map.md" "$out/table1.md" "$out/wall_time.txt"

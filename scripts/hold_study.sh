@@ -49,3 +49,9 @@ if [ "$what" = gains ] || [ "$what" = all ]; then
     done
   done
 fi
+# The report, when OUT is a study folder's trials/ beside the analysis
+# (results/hold_study/trials): every number from that folder's files.
+study_dir=$(dirname "$out")
+if [ -f "$study_dir/grid_analytic.csv" ] && [ -f "$study_dir/trials_summary.csv" ]; then
+  /usr/bin/python3 "$here/scripts/study_reports.py" hold_study "$study_dir"
+fi

@@ -20,4 +20,5 @@ for study in population population_bmi30; do
   [ "$study" = population ] &&  # one trial of a woman's Goal 2, where the paddles' forces pass the discomfort level
     "$py" scripts/plot_trial.py "$out/trials/goal2-female_p50-healthy-h" "$out/goal2_female_p50.png"
   limbmpc_write_wall_time "$out/wall_time.txt" study $((end - start))
+  "$py" scripts/study_reports.py "$study" "$out"  # README.md: every number from the files above
 done

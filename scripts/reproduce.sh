@@ -33,5 +33,6 @@ build/limbmpc render --q 0.628,0.385 --out "$out/goal1_pose.png"
 build/limbmpc render --q 0.471,-0.443 --out "$out/goal2_pose.png"
 # Wall time apart from the tables: it depends on the machine.
 limbmpc_write_wall_time "$out/wall_time.txt" studies $((end - start))
+"$py" scripts/study_reports.py paper "$out"  # README.md: every number from the files above
 cat "$out/table1.md"
 cat "$out/wall_time.txt"

@@ -16,4 +16,5 @@ build/limbmpc run configs/robustness.yaml --resume --out "$out"
 end=$(date +%s)
 "$py" scripts/plot_robustness.py "$out/table.csv" "$out/robustness.png"
 limbmpc_write_wall_time "$out/wall_time.txt" study $((end - start))
+"$py" scripts/study_reports.py robustness "$out"  # README.md: every number from the files above
 cat "$out/table.md" "$out/wall_time.txt"

@@ -2,7 +2,8 @@
 # Installs what is missing, builds everything (limbmpc, the tests, the
 # benchmarks and the study programs), runs the whole ctest suite, then
 # checks that the paper study still gives the committed results/paper
-# (scripts/check_results.sh paper, about 40 s).
+# (scripts/check_results.sh paper, about 40 s), and that every study's report
+# is the one its committed files give (scripts/check_reports.sh, seconds).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/lib/packages.sh
@@ -12,3 +13,4 @@ limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_RENDER_PACKAGE
 limbmpc_build build
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 scripts/check_results.sh paper
+scripts/check_reports.sh  # every results/<study>/README.md is the one its committed files give (seconds)

@@ -145,3 +145,8 @@ add_test(NAME Install.BinaryFindsItsInstalledModels
 # configs/README.md's table of controller options is what `limbmpc schema` prints.
 add_test(NAME Schema.TheReadmesTableIsTheGeneratedOne
          COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/schema_table.sh $<TARGET_FILE:limbmpc>)
+
+# Every study's results/<study>/README.md is the one its committed files give
+# (scripts/study_reports.py; no trial is run).
+add_test(NAME Reports.EveryStudyReportIsTheOneItsFilesGive
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_reports.sh)

@@ -1,6 +1,6 @@
-// README "Controllers", the worked example, compiled and run by ctest
-// (Trial.TheReadmesExampleControllerRunsThroughTheProtocol; the README's
-// block is this file from its first #include on, Readme.ExampleControllerIsTheCompiledFile).
+// docs/controllers.md's worked example, compiled and run by ctest
+// (Trial.TheReadmesExampleControllerRunsThroughTheProtocol; the docs'
+// block is this file from its first #include on, Docs.TheExampleControllerIsTheCompiledFile).
 // In a project it would be src/mpc/follow_contacts.cpp plus one line in
 // controller_registry.cpp.
 //

@@ -195,7 +195,7 @@ TEST(Trial, AControllerDefinedInATestRunsThroughTheProtocol) {
   EXPECT_NE(csv.find(",hard,1,\"still, as asked\","), std::string::npos);  // CSV-quoted: it has a comma
 }
 
-// README's worked example (follow_contacts_controller.cpp), registered the
+// docs/controllers.md's worked example (follow_contacts_controller.cpp), registered the
 // way controller_registry.cpp's one line would: the leg follows it upward.
 TEST(Trial, TheReadmesExampleControllerRunsThroughTheProtocol) {
   mpc::register_controller("follow_contacts", "each paddle follows J dq_des, at most step_limit a step",
@@ -224,9 +224,9 @@ TEST(Trial, TheReadmesExampleControllerRunsThroughTheProtocol) {
   EXPECT_EQ(r.metrics.qp_iterations, 0);  // no solver, none counted
 }
 
-// README's block is the file this test binary compiles, from its first #include on.
-TEST(Readme, TheExampleControllerIsTheCompiledFile) {
-  const std::string readme = testing::read_text(LIMBMPC_SOURCE_DIR "/README.md");
+// docs/controllers.md's block is the file this test binary compiles, from its first #include on.
+TEST(Docs, TheExampleControllerIsTheCompiledFile) {
+  const std::string readme = testing::read_text(LIMBMPC_SOURCE_DIR "/docs/controllers.md");
   const std::string file = testing::read_text(LIMBMPC_SOURCE_DIR "/tests/experiment/follow_contacts_controller.cpp");
   const std::string open = "```cpp\n#include <cmath>\n";
   const auto start = readme.find(open);
