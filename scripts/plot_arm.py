@@ -44,7 +44,7 @@ def holding(folder, goals):
 
 def draw(ax, rows, title, hold_by_goal):
     marks = {"held": ("o", "tab:blue", "success, goal held"), "success": ("o", "none", "success, hold not completed"),
-             "failure": ("x", "tab:red", "failure"), "unreachable": ("^", "grey", "unreachable")}
+             "failure": ("x", "tab:red", "failure"), "unreachable": ("^", "grey", "not run: a paddle would have to pull")}
     for word, (marker, colour, label) in marks.items():
         pts = [r for r in rows if outcome(r) == word]
         if not pts:

@@ -17,12 +17,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from limbmpc_files import read_csv  # noqa: E402
-from plot_fig4 import draw  # noqa: E402
+from plot_fig4 import draw, ran  # noqa: E402
 
 
 def outcome(r):
-    """One word per trial: unreachable, held, success (hold not completed), or failure."""
-    if r.get("reachable", "true") == "false":
+    """One word per trial: held, success (hold not completed), failure (it ran
+    and failed, whatever the clearance check said), or unreachable (not run)."""
+    if not ran(r):
         return "unreachable"
     if r["success"] != "true":
         return "failure"
@@ -64,7 +65,8 @@ def main(folder, prefix, *groups):
     lines = ["# Goal map: " + " vs ".join(groups), "",
              f"From `{folder}/summary.csv` (scripts/plot_goal_map.py). held: success and the 5 s hold at the goal",
              "completed; success: reached, lowered and back at the start, but the hold at the goal did not complete;",
-             "failure: a paper failure criterion; unreachable: the goal pose puts the leg into the platform (not run).", "",
+             "failure: it ran and met a paper failure criterion; unreachable: the goal pose puts the leg into the platform",
+             "and the trial was not run (protocol.skip_unreachable). Counts are over every goal of the group.", "",
              "| | " + " | ".join(words) + " | total |", "|---|" + "---|" * (len(words) + 1)]
     for g in groups:
         counts = [sum(outcome(r) == w_ for r in by[g]) for w_ in words]

@@ -72,12 +72,17 @@ def main(run):
           "`+force`: the largest paddle force minus that of the same body, goal and "
           "model without passive moments. Model `h`: the controller's h(q) is the person's passive "
           "moments; `no_h`: h = 0 (with passive moments off the two are the same trial).", "", "## Summary", "",
-          "| passive | model | success | held | mean max force (N) | mean +force (N) |", "|---|---|---|---|---|---|"]
+          "Counts, and the means of the first two force columns, are over all the trials of a row, failures included; "
+          "the last force column is over its successful trials only.", "",
+          "| passive | model | success | held | mean max force, all trials (N) | mean +force, all trials (N) | mean max force, successes (N) |",
+          "|---|---|---|---|---|---|---|"]
     for p in PASSIVE:
         for m in MODELS:
             sel = [t for t in table if t["passive"] == p and t["model"] == m]
+            ok = [t["max_force"] for t in sel if t["success"]]
             md.append(f"| {p} | {m} | {sum(t['success'] for t in sel)}/{len(sel)} | {sum(t['held'] for t in sel)}/{len(sel)} "
-                      f"| {fmt(sum(t['max_force'] for t in sel) / len(sel), 1)} | {fmt(sum(t['force_added'] for t in sel) / len(sel), 1)} |")
+                      f"| {fmt(sum(t['max_force'] for t in sel) / len(sel), 1)} | {fmt(sum(t['force_added'] for t in sel) / len(sel), 1)} "
+                      f"| {fmt(sum(ok) / len(ok), 1) if ok else '-'} |")
     md += ["", "Largest paddle force (N), model with h(q): " + " / ".join(PASSIVE) + " passive moments; `*` marks a failed trial.",
            "", "| body | " + " | ".join(goals) + " |", "|---|" + "---|" * len(goals)]
     for b in BODIES:
