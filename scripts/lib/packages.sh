@@ -4,9 +4,11 @@
 # Each set-up script installs what it builds and runs, no more:
 #   studies (reproduce.sh, goal_map.sh, ...): BUILD RENDER PLOT, build/limbmpc only
 #   test.sh: BUILD RENDER PLOT TEST, everything (and scripts/check_results.sh paper)
-# Build limbmpc (the command, its renderer and viewer included).
+# Build limbmpc (the command, its renderer and viewer included). Ninja is the
+# generator (limbmpc_configure), so no make; no find_package of this build or
+# of its libraries' CMake files uses pkg-config. git records the commit.
 LIMBMPC_BUILD_PACKAGES=(
-  cmake ninja-build make g++ git pkg-config
+  cmake ninja-build g++ git
   libmujoco-dev libqhull-dev          # MuJoCo 2.2.2; its CMake config names qhull's headers
   libeigen3-dev libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libpng-dev libegl-dev libgl-dev     # off-screen rendering (limbmpc render, filmstrip, video)
