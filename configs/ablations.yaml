@@ -1,4 +1,4 @@
-# Ablations, part 1 (README "Controllers and ablations"): the paper's Table I
+# Ablations, part 1 (results/ablations/README.md): the paper's Table I
 # study (Goals 1 and 2, the nine settings of configs/paper_table1.yaml) with
 # every controller: the paper's MPC, its QP with one part removed at a time,
 # the kinematic baseline, velocity_mpc and tracking_mpc (configs/beyond_paper.yaml).

@@ -1,4 +1,4 @@
-# Ablations, part 2 (README "Controllers and ablations"): the 25 goals of
+# Ablations, part 2 (results/ablations/README.md): the 25 goals of
 # configs/paper_fig4.yaml with every controller of ablations.yaml. Goals the
 # leg cannot reach (6 of 25: the goal pose puts it into the platform) are
 # reported and not run. 8 x 25 = 200 trials; one table row per controller.

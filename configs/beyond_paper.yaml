@@ -1,5 +1,5 @@
-# The paper's settings plus what helps, from the goal-map study (README,
-# "Beyond the paper: the goal map"):
+# The paper's settings plus what helps, from the goal-map study
+# (results/beyond/README.md):
 # - tracking_mpc: the paper's QP asked to cancel the leg's motion away from
 #   its target (velocity_gain 9 per s: 3 per step at 3 Hz). Near a straight
 #   knee the leg is statically

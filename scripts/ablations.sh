@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The ablation study (README "Controllers and ablations"). Builds, then runs
+# The ablation study (results/ablations/README.md). Builds, then runs
 # with every core, resumably (rerun to finish an interrupted run):
 #   results/ablations/table1/   configs/ablations.yaml: Table I's study, 8 controllers
 #   results/ablations/goals/    configs/ablations_goals.yaml: the 25 goals, 8 controllers

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The arm (README "The arm"). Builds, then runs with every core, resumably
+# The arm (docs/arm.md, results/arm/README.md). Builds, then runs with every core, resumably
 # (rerun to finish an interrupted run):
 #   results/arm/goal_map/   configs/arm_goal_map.yaml: 20 arm goals, the paper's
 #                           controller, the same with a 1 N force floor, and

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Beyond the paper: the goal map (README "Beyond the paper"). Builds, then
+# Beyond the paper: the goal map (results/beyond/README.md). Builds, then
 # runs with every core, resumably (rerun to finish an interrupted run):
 #   results/beyond/goal_map/   configs/goal_map_dense.yaml: 134 goals, the paper's
 #                              controller and beyond_paper's (268 trials)

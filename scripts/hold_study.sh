@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The hold study (issue "The goal map", item 1): trials on the near-extension
 # goals and some others, for the controllers and ablations compared in
-# README "Holding near full knee extension". One trial at a time, niced.
+# results/hold_study/README.md. One trial at a time, niced.
 # Usage: scripts/hold_study.sh OUT [controllers|ablations|gains|all]
 set -euo pipefail
 out=${1:?usage: hold_study.sh OUT [controllers|ablations|gains|all]}

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Plots of the hold study (README "Holding near full knee extension").
+"""Plots of the hold study (results/hold_study/README.md).
 Usage: plot_hold_study.py RESULTS_DIR RUNS_DIR
   RESULTS_DIR: results/hold_study (analytic tables, step responses; plots go here)
   RUNS_DIR: the trials of scripts/hold_study.sh"""

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The population study (README "Who it works for"). Builds, then runs, with
+# The population study (docs/bodies.md, results/population/README.md). Builds, then runs, with
 # every core and resumably, configs/population.yaml into results/population/
 # and configs/population_bmi30.yaml into results/population_bmi30/, and
 # writes each folder's population.csv, bodies.md and population.png.

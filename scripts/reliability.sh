@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The figures of README "Reliability", measured live with the built binary
+# The figures of docs/reliability.md, measured live with the built binary
 # (build/limbmpc; run scripts/test.sh or scripts/reproduce.sh first):
 #  1. every broken config of tests/experiment/invalid_configs/ is refused
 #     (exit 2, file:line:col, nothing written);

@@ -31,7 +31,7 @@ limbmpc_run_study() {
     robustness) scripts/robustness.sh ;;
     population | population_bmi30) scripts/population.sh ;;
     arm) scripts/arm.sh ;;
-    # The trials of README "Holding near full knee extension" that
+    # The trials of results/hold_study/README.md that
     # results/hold_study/trials holds (paper_mpc and velocity_mpc); the
     # script does not build, so build/limbmpc first.
     hold_study)
