@@ -200,7 +200,11 @@ def paper(folder):
           f"{PAPER_TABLE1['goal1']['slip'].split(' ')[0]} and {PAPER_TABLE1['goal2']['slip'].split(' ')[0]} cm. "
           "What does move is the contact point (centre of pressure): its largest shift along the link "
           f"(`max_contact_shift_cm`) is {span([num(r['max_contact_shift_cm']) for r in t1_ok], 2, 'cm')} in the successful "
-          "trials, not counted as slip (the paper defines slip by the end effector's position along the leg)."]
+          "trials, not counted as slip (the paper defines slip by the end effector's position along the leg): the damped "
+          "paddle hinge lags the leg, so the force's offset supplies the damping torque, without any sliding. The "
+          "paddles do not slide because the scene's elliptic friction cones stick up to the Coulomb limit "
+          "(`Scene.APaddleSticksUntilTheCoulombLimitOfTheLegsFriction`) and the MPC keeps the forces inside its own, "
+          "narrower friction cone (Eq. 12); Gazebo/ODE's softer friction let the paper's paddles creep."]
     for g in ("goal1", "goal2"):
         L.append(f"- **{g}: {table[g]['successes']}/{table[g]['trials']}** (the paper: {PAPER_TABLE1[g]['success']})" +
                  ("; failing: " + ", ".join(f"`{r['id']}` ({r['failure']})" for r in t1_bad if r["id"].startswith(g + "-"))
@@ -208,7 +212,9 @@ def paper(folder):
     L.append(f"- **Peak forces** (mean ± SD over successes): {fmt(num(table['goal1']['mean_max_force']), 2)} ± "
              f"{fmt(num(table['goal1']['sd_max_force']), 2)} N for Goal 1 and {fmt(num(table['goal2']['mean_max_force']), 2)} ± "
              f"{fmt(num(table['goal2']['sd_max_force']), 2)} N for Goal 2, against the paper's {PAPER_TABLE1['goal1']['force']} "
-             f"and {PAPER_TABLE1['goal2']['force']} N: ours barely vary between trials.")
+             f"and {PAPER_TABLE1['goal2']['force']} N. Ours are the holding forces at the start pose (Goal 1) or at the "
+             "goal (Goal 2), which the model error barely changes; the β-weighted force cost and the step limit keep the "
+             "movements from adding peaks.")
     L.append(f"- **Smoothness.** Mean R² {fmt(num(table['goal1']['mean_r2']), 4)} and {fmt(num(table['goal2']['mean_r2']), 4)} "
              f"(the paper: {PAPER_TABLE1['goal1']['r2']} and {PAPER_TABLE1['goal2']['r2']}).")
     nominal = next((r for r in t1 if r["id"] == "goal1-k1000"), None)
@@ -317,7 +323,12 @@ def ablations(folder):
     for c, v in slips.items():
         if v:
             L += ["", f"`{c}`: {len(v)} trials fail on slip, largest {fmt(max(v), 1)} cm."]
-    L += ["", "![Goal maps, one per controller](goal_maps.png)"]
+    L += ["", "The kinematic baseline moves each paddle with J·Δq_des plus the change of the holding offset K⁻¹(f_hold − f), "
+          "which drives the measured forces to the holding forces of the controller's model. That model has no foot, so "
+          "it asks too little of the shank paddle: the shank sinks and the thigh rises. The paper's MPC meets the same "
+          "model error without that trap: its force cost only pulls toward smaller forces, and the far heavier tracking "
+          "term (α against β) decides where the leg goes.",
+          "", "![Goal maps, one per controller](goal_maps.png)"]
     write(folder, L)
 
 
@@ -375,6 +386,9 @@ def robustness(folder):
                 cells.append(f"{len(sel)}, {len(ok)}, {sum(true(r['held_goal']) for r in ok)}")
                 cells.append(mean_sd([num(r["max_force"]) for r in ok], 1))
         L.append(f"| {cond} | " + " | ".join(cells) + " |")
+    L += ["", "The holds ask the *true* angles to stay within the goal threshold for 5 s, so they are what noise costs "
+          "first. tracking_mpc differentiates the measured angles, so angle noise enters its aim multiplied by its gain; "
+          "`sensing.force_filter_hz` filters only forces."]
     fails = [t for t in trials if not true(t["row"]["success"])]
     if fails:
         L += ["", "Failures: " + "; ".join(f"`{t['row']['id']}` ({t['row']['failure']})" for t in fails) + "."]
@@ -568,6 +582,15 @@ def hold_study(folder):
                              f"{fmt(num(t['max_force']), 1)} N")
             L.append(f"| {g} | " + " | ".join(cells) + " |")
         L += ["", "![Hold time series](hold_timeseries.png)"]
+    L += ["", "## Why, and the remedy", "",
+          "The MPC moves x_eq by an increment computed from the measured state every control period: integral action "
+          "only. Where the simulated leg on its paddles is statically unstable (a negative eigenvalue above), a purely "
+          "integral, quasistatic update cannot stabilise it; the controller's own model, which believes the leg is "
+          "stiff there, does not see it. Proportional action on the leg's motion can: `velocity_mpc` asks the paper's "
+          "QP for Δq_des − κ(q − q_previous), and `tracking_mpc` damps only the motion relative to the moving target, "
+          "so the lift is not slowed; `configs/beyond_paper.yaml` uses `tracking_mpc` (`results/beyond/README.md`). "
+          "`velocity_gain_scan.csv` has the predicted |z| against κ at every goal, "
+          "`hold_step_validation.png` the reduced plant against MuJoCo's sampled step response."]
     write(folder, L)
 
 
