@@ -33,8 +33,9 @@ def main(out):
     table = read_csv(os.path.join(out, "table1.csv"))
     trials = read_csv(os.path.join(out, "table1", "summary.csv"))
     lines = ["# Table I: paper vs. limbmpc", "",
-             "Means ± sample SD over each goal's successful trials (`limbmpc report`, table1/table.csv). Slip: the",
-             "paddle centre's largest distance along its link from where it started, mean of the two paddles (cm).", "",
+             "Means ± sample SD over each goal's successful trials (`limbmpc report`, table1/table.csv); Success and",
+             "Held count over all its trials, failures included. Slip: the paddle centre's largest distance along its",
+             "link from where it started, mean of the two paddles (cm).", "",
              "| Goal | | Success | Held (goal, start) | Mean Slip (cm) | Mean Linear Fit (R²) | Mean Max Force (N) | Max Max Force (N) |",
              "|---|---|---|---|---|---|---|---|"]
     for row in sorted(table, key=lambda r: r["group"]):

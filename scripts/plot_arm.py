@@ -161,7 +161,8 @@ def main(out):
     table = read_csv(os.path.join(out, "table1", "table.csv"))
     trials = read_csv(os.path.join(out, "table1", "summary.csv"))
     t = ["# Table I on the arm", "",
-         f"`limbmpc report`'s table ({out}/table1/table.csv): means ± sample SD over each goal's successful trials.", "",
+         f"`limbmpc report`'s table ({out}/table1/table.csv): means ± sample SD over each goal's successful trials;",
+         "Success and Held count over all its trials, failures included.", "",
          "| Goal | Success | Held (goal, start) | Mean Slip (cm) | Mean Linear Fit (R²) | Mean Max Force (N) | Max Max Force (N) |",
          "|---|---|---|---|---|---|---|"]
     for row in sorted(table, key=lambda r: r["group"]):
