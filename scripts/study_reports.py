@@ -343,7 +343,7 @@ def robustness_rows(folder):
     only): of such trials only one per goal counts, whichever seed it has
     (the configs before commit-time of this script ran four seeds there)."""
     rows = read_csv(path(folder, "summary.csv"))
-    out, seen = [], set()
+    out, seen = [], {}
     for r in rows:
         parts = r["id"].split("-")
         goal, controller, sensing = parts[0], parts[1], parts[2]
@@ -353,10 +353,18 @@ def robustness_rows(folder):
         noisy = bool(NOISE.fullmatch(condition))
         key = (controller, condition, goal, seed if noisy else "")
         if key in seen:
+            seen[key]["repeats"].append(r)
             continue
-        seen.add(key)
-        out.append({"controller": controller, "condition": condition, "goal": goal, "seed": seed if noisy else "", "row": r})
+        seen[key] = {"controller": controller, "condition": condition, "goal": goal, "seed": seed if noisy else "", "row": r,
+                     "repeats": []}
+        out.append(seen[key])
     return rows, out
+
+
+def same_metrics(a, b):
+    """Two summary.csv rows with the same outcome and metrics (names, seeds and commits aside)."""
+    names = {"index", "id", "group", "seed", "sensing", "git_commit"}
+    return all(a[k] == b[k] for k in a if k not in names)
 
 
 def robustness(folder):
@@ -367,8 +375,10 @@ def robustness(folder):
           "trial where there is none (exact sensing, latency alone).", ""]
     dup = len(rows) - len(trials)
     if dup:
-        L += [f"Of the {len(rows)} trials in `summary.csv`, {dup} are a seed varied where nothing is random (the same "
-              f"trial again); they are left out: the tables count {len(trials)} distinct trials.", ""]
+        same = sum(same_metrics(t["row"], r) for t in trials for r in t["repeats"])
+        L += [f"Of the {len(rows)} trials in `summary.csv`, {dup} are a seed varied where nothing is random; {same} of "
+              f"them have every metric of the trial they repeat, {dup - same} differ. They are left out: the tables count "
+              f"{len(trials)} distinct trials.", ""]
     L += ["![Success, completed holds and peak force against each sensing defect](robustness.png)", "",
           "Per goal: trials (seeds), successes, successes whose 5 s hold at the goal completed, and the peak force as "
           "mean ± sample SD over the successful trials (one value where one trial succeeded).", ""]
