@@ -16,9 +16,10 @@ commands=(
   "build/limbmpc render --q 0.2,-0.1 --out $out/scene_start.png"
   "build/limbmpc render --q 0.628,0.385 --out $out/scene_goal1.png"
 )
-# The commit and whether the tree differs from it, before the images change it.
+# The commit, and whether the tree (less this folder, which holds the last
+# images) differs from it.
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-dirty=$( [ -n "$(git status --porcelain --untracked-files=no 2>/dev/null)" ] && echo " (dirty tree)" || true)
+dirty=$( [ -n "$(git status --porcelain --untracked-files=no -- . ":(exclude)$out" 2>/dev/null)" ] && echo " (dirty tree)" || true)
 for c in "${commands[@]}"; do
   $c
 done
