@@ -1,6 +1,6 @@
 // A static hold: the paddles placed under the leg at a pose (as a trial
 // starts), then physics alone for a while, no MPC. What it measures backs
-// the README's figures for the scene: how still the leg and the trunk stay,
+// docs/world.md's figures for the scene: how still the leg and the trunk stay,
 // the forces against the quasistatic prediction, the contacts at rest.
 #pragma once
 

@@ -43,7 +43,7 @@ struct ContactParams {
 //  energy_gradient: dU/dq in the same absolute angles as the Jacobians, so that
 //                   g = J^T f is the true static balance of the chain.
 // Both forms agree on the last row; the first rows differ by the moments of
-// the distal links' weights. See README "Limb model".
+// the distal links' weights. See docs/limb-model.md.
 enum class GravityForm { paper_eq20, energy_gradient };
 
 struct LimbParams {

@@ -8,7 +8,7 @@
 // Adding a controller: one file that implements LimbController and a
 // factory, plus one line in controller_registry.cpp (or, at run time,
 // register_controller) that names it, says what it is and declares its
-// options. README, "Controllers", has a worked example.
+// options. docs/controllers.md has a worked example.
 //
 // A controller's options are its own: each is declared once (name, type,
 // default, range, one line of doc: a schema::Key), read from the config's

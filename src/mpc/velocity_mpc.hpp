@@ -5,8 +5,8 @@
 //   dq_des' = dq_des - velocity_gain T (q - q_previous),   T the control period,
 // and otherwise solves the paper's Fig. 2 QP unchanged. In the closed loop
 // this adds proportional action on the measured motion to the paper's
-// purely integral update of x_eq (study/hold_map.cpp, README "Holding near
-// full knee extension"). Option: velocity_gain, in 1/s (default 9: the
+// purely integral update of x_eq (study/hold_map.cpp,
+// results/hold_study/README.md). Option: velocity_gain, in 1/s (default 9: the
 // 3 per step it was at the paper's 3 Hz), so that a gain means the same at
 // any controller.rate_hz.
 #pragma once
