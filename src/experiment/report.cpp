@@ -191,11 +191,9 @@ void write_table(const Manifest& manifest, const std::map<int, Found>& found, co
   }
   md << "\nSuccess as the paper defines it (Sec. IV-E): the goal, then the start, each reached within 0.01 rad in\n"
         "less than T, and no paddle slipping more than 1.5 cm. Held: trials whose 5 s hold at the goal (at the start)\n"
-        "completed, not a criterion; counted over all the group's trials. Unreachable: trials whose goal pose the\n"
-        "clearance check puts into the platform; with protocol.skip_unreachable they are not run (a failure),\n"
-        "else they run and count as what they achieve. Means ± sample SD over the successful trials of each group\n"
-        "(as the paper's Table I); a metric that is not a number in a trial (an R² of a joint that did not move) is\n"
-        "left out.\n";
+        "completed, not a criterion. Unreachable: the goal pose puts the leg into the platform (not run, not a\n"
+        "success). Means ± sample SD over the successful trials of each group (as the paper's Table I); a metric\n"
+        "that is not a number in a trial (an R² of a joint that did not move) is left out.\n";
   write_file_atomically(out / "table.csv", tcsv.str());
   write_file_atomically(out / "table.md", md.str());
 }
