@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The arm (README "The arm"). Builds, then runs with every core, resumably
+# The arm (docs/arm.md, results/arm/README.md). Builds, then runs with every core, resumably
 # (rerun to finish an interrupted run):
 #   results/arm/goal_map/   configs/arm_goal_map.yaml: 20 arm goals, the paper's
 #                           controller, the same with a 1 N force floor, and
@@ -34,4 +34,5 @@ end=$(date +%s)
 
 "$py" scripts/plot_arm.py "$out"
 limbmpc_write_wall_time "$out/wall_time.txt" studies $((end - start))
+"$py" scripts/study_reports.py arm "$out"  # README.md: every number from the files above
 cat "$out/goal_map.md" "$out/table1.md" "$out/wall_time.txt"

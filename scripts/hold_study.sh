@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The hold study (issue "The goal map", item 1): trials on the near-extension
 # goals and some others, for the controllers and ablations compared in
-# README "Holding near full knee extension". One trial at a time, niced.
+# results/hold_study/README.md. One trial at a time, niced.
 # Usage: scripts/hold_study.sh OUT [controllers|ablations|gains|all]
 set -euo pipefail
 out=${1:?usage: hold_study.sh OUT [controllers|ablations|gains|all]}
@@ -48,4 +48,10 @@ if [ "$what" = gains ] || [ "$what" = all ]; then
       trial "velocity_mpc_k$k" "$g" --set controller.type=velocity_mpc --set controller.velocity_mpc.velocity_gain=$((3 * k))
     done
   done
+fi
+# The report, when OUT is a study folder's trials/ beside the analysis
+# (results/hold_study/trials): every number from that folder's files.
+study_dir=$(dirname "$out")
+if [ -f "$study_dir/grid_analytic.csv" ] && [ -f "$study_dir/trials_summary.csv" ]; then
+  /usr/bin/python3 "$here/scripts/study_reports.py" hold_study "$study_dir"
 fi

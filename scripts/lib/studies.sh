@@ -32,7 +32,7 @@ limbmpc_run_study() {
     population | population_bmi30) scripts/population.sh ;;
     arm) scripts/arm.sh ;;
     limbs) scripts/limbs.sh ;;
-    # The trials of README "Holding near full knee extension" that
+    # The trials of results/hold_study/README.md that
     # results/hold_study/trials holds (paper_mpc and velocity_mpc); the
     # script does not build, so build/limbmpc first.
     hold_study)
