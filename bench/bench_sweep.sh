@@ -5,21 +5,34 @@
 # physics: the wall time spent inside MuJoCo's step during that trial, timed
 # in the same process on the same states (timing.csv, physics_seconds), so
 # the reference sees the trial's own contacts. Overhead = wall / physics - 1.
-# With "arm", the same sweep on the arm (limb: right_arm, two arm goals).
-#   bench/bench_sweep.sh [build-dir] [arm]
+# With "arm", the same sweep on the arm (limb: right_arm, two arm goals); with
+# "three_paddles" or "three_links", on the leg with a heel paddle or with its
+# ankle articulated (the goals' foot along the shank; k2000 stiffens every paddle).
+#   bench/bench_sweep.sh [build-dir] [arm|three_paddles|three_links]
 set -euo pipefail
 build=${1:-build}
 limb=${2:-leg}
 limbmpc="$build/limbmpc"
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 # The same sweep for either limb: only the limb line and the two goals differ.
-if [ "$limb" = arm ]; then
-  limb_line='limb: right_arm'
-  goals='[{name: up, q: [0.3, 0.5]}, {name: bend, q: [0.25, 0.7]}]'
-else
-  limb_line=''
-  goals='[{name: up, q: [0.30, 0.05]}, {name: bend, q: [0.28, -0.18]}]'
-fi
+stiff='"paddles[0].stiffness": 2000, "paddles[1].stiffness": 2000'
+case $limb in
+  arm)
+    limb_line='limb: right_arm'
+    goals='[{name: up, q: [0.3, 0.5]}, {name: bend, q: [0.25, 0.7]}]' ;;
+  three_paddles)
+    limb_line='limb: right_leg_heel'
+    goals='[{name: up, q: [0.30, 0.05]}, {name: bend, q: [0.28, -0.18]}]'
+    stiff="$stiff"', "paddles[2].stiffness": 2000' ;;
+  three_links)
+    limb_line='limb: right_leg_three_links'
+    goals='[{name: up, q: [0.30, 0.05, 0.05]}, {name: bend, q: [0.28, -0.18, -0.18]}]'
+    stiff="$stiff"', "paddles[2].stiffness": 2000' ;;
+  leg)
+    limb_line=''
+    goals='[{name: up, q: [0.30, 0.05]}, {name: bend, q: [0.28, -0.18]}]' ;;
+  *) echo "bench_sweep.sh: unknown limb '$limb' (leg, arm, three_paddles, three_links)" >&2; exit 2 ;;
+esac
 cat > "$T/sweep.yaml" <<YAML
 $limb_line
 protocol: {hold_time: 2.0, settle_time: 1.0}
@@ -30,7 +43,7 @@ sweep:
       options:
         - {name: k1000}
         - name: k2000
-          set: {"paddles[0].stiffness": 2000, "paddles[1].stiffness": 2000}
+          set: {$stiff}
     - name: mass
       options: [{name: m100}, {name: m115, set: {model.mass_scale: 1.15}}]
 YAML

@@ -6,7 +6,8 @@
 #   bench/run.sh NAME [BUILD_DIR] [ARGS...]
 # NAME: qp (bench_qp), qp_synthetic (bench_qp --synthetic), sim (bench_sim),
 #       scene (bench_scene), render (bench_render), sweep (bench_sweep.sh),
-#       sweep_arm (bench_sweep.sh ... arm), video (bench_video.sh).
+#       sweep_arm (bench_sweep.sh ... arm), sweep_three_paddles, sweep_three_links
+#       (bench_sweep.sh ... three_paddles|three_links), video (bench_video.sh).
 # BUILD_DIR (default build) must hold the benchmarks
 # (-DLIMBMPC_BUILD_BENCHMARKS=ON; scripts/test.sh's build/ has them) for the
 # C++ ones. ARGS go to the benchmark. LIMBMPC_BENCH_DIR overrides results/bench.
@@ -26,8 +27,10 @@ case $name in
   render) cmd=("$build/bench/bench_render" "$@") ;;
   sweep) cmd=(bash bench/bench_sweep.sh "$build" "$@") ;;
   sweep_arm) cmd=(bash bench/bench_sweep.sh "$build" arm "$@") ;;
+  sweep_three_paddles) cmd=(bash bench/bench_sweep.sh "$build" three_paddles "$@") ;;
+  sweep_three_links) cmd=(bash bench/bench_sweep.sh "$build" three_links "$@") ;;
   video) cmd=(bash bench/bench_video.sh "$build" "$@") ;;
-  *) echo "bench/run.sh: unknown benchmark '$name' (qp, qp_synthetic, sim, scene, render, sweep, sweep_arm, video)" >&2; exit 2 ;;
+  *) echo "bench/run.sh: unknown benchmark '$name' (qp, qp_synthetic, sim, scene, render, sweep, sweep_arm, sweep_three_paddles, sweep_three_links, video)" >&2; exit 2 ;;
 esac
 [ -x "${cmd[0]}" ] || [ "${cmd[0]}" = bash ] || {
   echo "bench/run.sh: ${cmd[0]} is not built (configure $build with -DLIMBMPC_BUILD_BENCHMARKS=ON)" >&2

@@ -149,7 +149,8 @@ def plot(rows, path):
     fig.savefig(path, dpi=110, metadata={"Software": None})
 
 
-def report(rows, out):
+def report_lines(rows):
+    """results/limbs/README.md from trials.csv's rows (also scripts/study_reports.py limbs)."""
     def fig4_count(limb):
         rs = [r for r in rows if r["limb"] == limb and r["study"] == "fig4"]
         return f"{sum(ok(r) for r in rs)}/{len(rs)}"
@@ -190,9 +191,8 @@ def report(rows, out):
         lines.append(f"| {limb} | {len(pairs)} | " + " | ".join(cells) + f" | {slip} |")
     lines += ["", "Arrows: the paper's leg → this limb, over the same trials.", "",
               "Files: `trials.csv` (every trial), [table1.md](table1.md), [fig4.md](fig4.md), `fig4.png`:", "",
-              "![Fig. 4's goals on each limb](fig4.png)", ""]
-    with open(os.path.join(out, "README.md"), "w") as f:
-        f.write("\n".join(lines))
+              "![Fig. 4's goals on each limb](fig4.png)"]
+    return lines
 
 
 def main(out):
@@ -208,7 +208,9 @@ def main(out):
     with open(os.path.join(out, "fig4.md"), "w") as f:
         f.write("\n".join(fig4(rows)) + "\n")
     plot(rows, os.path.join(out, "fig4.png"))
-    report(rows, out)
+    with open(os.path.join(out, "README.md.tmp"), "w") as f:
+        f.write("\n".join(report_lines(rows)) + "\n")
+    os.replace(os.path.join(out, "README.md.tmp"), os.path.join(out, "README.md"))
 
 
 if __name__ == "__main__":

@@ -604,7 +604,12 @@ def hold_study(folder):
     write(folder, L)
 
 
-STUDIES = {"paper": paper, "beyond": beyond, "ablations": ablations, "robustness": robustness,
+def limbs(folder):
+    import limbs_report
+    write(folder, limbs_report.report_lines(read_csv(path(folder, "trials.csv"))))
+
+
+STUDIES = {"limbs": limbs, "paper": paper, "beyond": beyond, "ablations": ablations, "robustness": robustness,
            "population": population, "population_bmi30": lambda f: population(f, "population_bmi30"),
            "arm": arm, "hold_study": hold_study}
 
