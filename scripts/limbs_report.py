@@ -104,8 +104,8 @@ def fig4(rows):
     goals = [r["goal"] for r in rows if r["limb"] == "two_paddles" and r["study"] == "fig4"]
     by = {(r["limb"], r["goal"]): r for r in rows if r["study"] == "fig4"}
     lines = ["# Fig. 4's 25 goals on each limb", "",
-             "Outcome per goal: success, failed (ran and did not meet the criteria, with the reason), or",
-             "unreachable (the goal pose puts the leg into the platform; the trial ran and failed).", "",
+             "Outcome per goal: success; failed (ran and did not meet the criteria, with the reason); or",
+             "unreachable (the goal pose puts the leg into the platform; the trial ran all the same, and failed).", "",
              "| Goal | " + " | ".join(limb for limb, _ in LIMBS) + " |", "|---|" + "---|" * len(LIMBS)]
     for g in goals:
         cells = []
@@ -134,16 +134,19 @@ def plot(rows, path):
     import matplotlib.pyplot as plt
     from matplotlib import rcParams
     rcParams["svg.hashsalt"] = "limbmpc"
-    style = {"success": ("o", "tab:green"), "failed": ("x", "tab:red"), "unreachable": ("^", "0.6")}
-    fig, axes = plt.subplots(1, len(LIMBS), figsize=(4.2 * len(LIMBS), 4), sharex=True, sharey=True)
+    style = {"success": ("o", "tab:green"), "failed": ("x", "tab:red"),
+             "unreachable": ("^", "0.6")}
+    words = {"success": "success", "failed": "ran and failed",
+             "unreachable": "ran and failed: goal pose in the platform"}
+    fig, axes = plt.subplots(1, len(LIMBS), figsize=(4.2 * len(LIMBS), 4.8), sharex=True, sharey=True)
     for ax, (limb, title) in zip(axes, LIMBS):
         for kind, (marker, colour) in style.items():
             pts = [r for r in rows if r["limb"] == limb and r["study"] == "fig4" and outcome(r) == kind]
             ax.scatter([num(r["goal_thigh"]) for r in pts], [num(r["goal_shank"]) for r in pts],
-                       marker=marker, c=colour, label=f"{kind} ({len(pts)})")
+                       marker=marker, c=colour, label=f"{words[kind]} ({len(pts)})")
         ax.set_title(title, fontsize=8)
         ax.set_xlabel("goal thigh angle (rad)")
-        ax.legend(fontsize=7, loc="lower right")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=1, frameon=False)
     axes[0].set_ylabel("goal shank angle (rad)")
     fig.tight_layout()
     fig.savefig(path, dpi=110, metadata={"Software": None})
@@ -179,15 +182,15 @@ def report_lines(rows):
         pairs = [(base[(r["study"], r["id"])], r) for r in rows
                  if r["limb"] == limb and (r["study"], r["id"]) in base and ok(r) and ok(base[(r["study"], r["id"])])]
 
-        def mean(values):
+        def mean(values, digits=1):
             values = [v for v in values if not math.isnan(v)]
-            return fmt(statistics.mean(values), 1) if values else "-"
+            return fmt(statistics.mean(values), digits) if values else "-"
         cells = []
         for p in PADDLES:
             two = mean([num(a.get(f"peak_fn_{p}", "")) for a, _ in pairs])
             three = mean([num(b.get(f"peak_fn_{p}", "")) for _, b in pairs])
             cells.append(three if p == "heel" else f"{two} → {three}")
-        slip = f"{mean([num(a['max_slip_cm']) for a, _ in pairs])} → {mean([num(b['max_slip_cm']) for _, b in pairs])}"
+        slip = f"{mean([num(a['max_slip_cm']) for a, _ in pairs], 2)} → {mean([num(b['max_slip_cm']) for _, b in pairs], 2)}"
         lines.append(f"| {limb} | {len(pairs)} | " + " | ".join(cells) + f" | {slip} |")
     lines += ["", "Arrows: the paper's leg → this limb, over the same trials.", "",
               "Files: `trials.csv` (every trial), [table1.md](table1.md), [fig4.md](fig4.md), `fig4.png`:", "",
