@@ -243,7 +243,7 @@ class TrialRunner {
       for (int i = 0; i < n_paddles(); ++i) state_.force.segment<2>(2 * i) = reading_.paddles[i].force;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    controller.step(mpc::ControlInstant{reading_time(), period_}, state_, target - state_.q, step_);
+    controller.step(mpc::ControlInstant{reading_time(), period_, ahead_}, state_, target - state_.q, step_);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int i = 0; i < n_paddles(); ++i)
       world_.controller().set_equilibrium(i, world_.controller().equilibrium(i) + step_.dx_eq.segment<2>(2 * i));
@@ -315,6 +315,7 @@ class TrialRunner {
         return false;
       }
       const limb::JointVector& target = follower.update(reading_.q);
+      ahead_ = follower.ahead();
       if (!control(controller, phase, follower.active_index(), target, out, record)) return false;
     }
   }
@@ -341,6 +342,7 @@ class TrialRunner {
         return true;
       }
       if (world_.time() - begin > cap) return true;
+      ahead_ = {};  // a hold: the target is all there is
       if (!control(controller, phase, 0, target, out, true)) return false;
     }
   }
@@ -362,6 +364,7 @@ class TrialRunner {
   sim::Measurement reading_, scratch_;
   mpc::MeasuredState state_;
   mpc::ControlStep step_;
+  std::span<const limb::JointVector> ahead_;  // waypoints after the active one (horizon controllers)
   int streak_ = 0;
   TrialHooks hooks_;
   Phase phase_ = Phase::settle;

@@ -57,9 +57,13 @@ struct MpcStep {
   std::string message;              // why a step was soft (a fallback) or failed; "" otherwise
 };
 
+class QpChain;     // mpc/qp_chain.hpp: the solve-and-fallback chain above
+struct QpAnswer;
+
 class MpcController {
  public:
   MpcController(limb::LimbParams model, MpcParams params);
+  ~MpcController();
 
   // Solves into `out`, warm-starting from the previous step's active set.
   void step(const MeasuredState& state, const limb::JointVector& dq_des, MpcStep& out);
@@ -75,14 +79,9 @@ class MpcController {
  private:
   limb::LimbModel model_;
   MpcParams params_;
-  std::unique_ptr<qp::QpSolver> solver_;
-  std::unique_ptr<qp::QpSolver> fallback_;  // NLopt behind the active-set solver (null for nlopt itself)
-  qp::ElasticSolver elastic_;
-  qp::SoftOptions soft_;
+  std::unique_ptr<QpChain> chain_;
+  std::unique_ptr<QpAnswer> answer_;
   qp::Problem problem_;
-  qp::Result result_;
-  qp::ActiveSet warm_;
-  bool have_warm_ = false;
   std::vector<qp::Problem>* record_ = nullptr;
 };
 

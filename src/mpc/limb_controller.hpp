@@ -19,6 +19,7 @@
 
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -46,9 +47,13 @@ struct ControlStep {
 // When a control step happens: the time of its measurement and the control
 // period (the time until the next step), both in s of simulated time, so that
 // a controller's gains can be rates (per s) rather than per step.
+// `ahead` are the waypoints after the active one (the target dq_des points
+// at), in order: what a controller that plans over a horizon aims at next
+// (empty in a hold, at the last waypoint, or when the caller gives none).
 struct ControlInstant {
   double time = 0.0;    // s since the trial proper started (negative while settling)
   double period = 0.0;  // s, 1 / controller.rate_hz
+  std::span<const limb::JointVector> ahead = {};
 };
 
 // The values of one controller's options (every declared option, defaults

@@ -5,6 +5,7 @@
 // waypoint (the goal) needs q_thresh_goal.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "limb/limb_types.hpp"
@@ -36,6 +37,10 @@ class WaypointFollower {
   int size() const { return static_cast<int>(waypoints_.size()); }
   const limb::JointVector& goal() const { return waypoints_.back(); }
   const limb::JointVector& active() const { return waypoints_[active_]; }
+  // The waypoints after the active one (what a horizon MPC aims at next).
+  std::span<const limb::JointVector> ahead() const {
+    return std::span<const limb::JointVector>(waypoints_).subspan(static_cast<std::size_t>(active_) + 1);
+  }
 
  private:
   std::vector<limb::JointVector> waypoints_;

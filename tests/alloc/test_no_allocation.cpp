@@ -8,7 +8,9 @@
 #include "experiment/config.hpp"
 #include "experiment/scene_source.hpp"
 #include "experiment/world_setup.hpp"
+#include "limb/equilibrium.hpp"
 #include "limb/linearisation.hpp"
+#include "mpc/horizon_mpc.hpp"
 #include "qp/active_set_solver.hpp"
 #include "support/allocation_counter.hpp"
 #include "sim/sensing_stage.hpp"
@@ -171,6 +173,45 @@ TEST(NoAllocation, TheOneKilohertzLoopOfTheArm) {
     EXPECT_GT(reading.paddles[1].contacts, 0) << text;
   }
 }
+
+// horizon_mpc's planning at N = 10 (40 unknowns, 80 rows): linearise,
+// assemble the condensed QP and solve it through the fallback chain, warm
+// started, along a path; nothing allocates once the first plans sized the
+// workspaces. With re-linearisation too (a second linearisation per stage and a second solve).
+void expect_horizon_planning_allocates_nothing(bool relinearise) {
+  limb::LimbParams truth = limb::paper_leg();
+  truth.gravity_form = limb::GravityForm::energy_gradient;
+  const limb::LimbModel balance(truth);
+  mpc::HorizonPlanner planner(limb::paper_leg(), mpc::MpcParams{}, mpc::HorizonSettings{10, relinearise, 0.0});
+  std::vector<mpc::MeasuredState> states;
+  std::vector<std::vector<limb::JointVector>> targets;
+  for (int i = 0; i < 60; ++i) {
+    mpc::MeasuredState s;
+    s.q = limb::joint_vector(std::vector<double>{0.2 + 0.005 * i, -0.1 + 0.008 * i});
+    s.force = limb::normal_holding_force(balance, s.q);
+    states.push_back(s);
+    std::vector<limb::JointVector> t;
+    for (int k = 1; k <= 10; ++k) t.push_back(s.q + limb::joint_vector(std::vector<double>{0.01 * k, 0.015 * k}));
+    targets.push_back(t);
+  }
+  mpc::MpcStep out;
+  out.message.reserve(512);
+  out.active.reserve(64);
+  out.relaxed.reserve(64);
+  for (int i = 0; i < 10; ++i) planner.plan(states[i], targets[i], out);
+  testing::CountAllocations counter;
+  int hard = 0;
+  for (int i = 10; i < 60; ++i) {
+    planner.plan(states[i], targets[i], out);
+    hard += out.kind == mpc::StepKind::hard;
+  }
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_EQ(hard, 50);
+  EXPECT_EQ(planner.last_problem().variables(), 40);
+}
+
+TEST(NoAllocation, HorizonMpcPlanningAtTenStages) { expect_horizon_planning_allocates_nothing(false); }
+TEST(NoAllocation, HorizonMpcPlanningAtTenStagesReLinearised) { expect_horizon_planning_allocates_nothing(true); }
 
 }  // namespace
 }  // namespace limbmpc
