@@ -67,12 +67,12 @@ limbmpc_test(test_sim
   DEPS limbmpc_experiment)
 
 limbmpc_test(test_mpc
-  SOURCES mpc/test_mpc.cpp mpc/test_fig2_cost.cpp mpc/test_controllers.cpp
+  SOURCES mpc/test_mpc.cpp mpc/test_fig2_cost.cpp mpc/test_controllers.cpp mpc/test_horizon_mpc.cpp mpc/test_model_estimator.cpp
   DEPS limbmpc_mpc)
 
 limbmpc_test(test_trial
   SOURCES experiment/test_trial.cpp experiment/test_path_planner.cpp experiment/follow_contacts_controller.cpp
-          experiment/test_arm_trial.cpp experiment/test_limb_file.cpp
+          experiment/test_arm_trial.cpp experiment/test_limb_file.cpp experiment/test_planning_trials.cpp
   DEPS limbmpc_experiment)
 add_dependencies(test_trial limbmpc)
 

@@ -2,6 +2,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "mpc/adaptive_mpc.hpp"
+#include "mpc/horizon_mpc.hpp"
 #include "mpc/kinematic_controller.hpp"
 #include "mpc/limb_controller.hpp"
 #include "mpc/paper_mpc.hpp"
@@ -48,6 +50,14 @@ std::map<std::string, Entry>& registry() {
       {"tracking_mpc",
        {"velocity_mpc damping only the leg's motion relative to its moving target", make_tracking_mpc,
         velocity_mpc_options()}},
+      {"horizon_mpc",
+       {"the paper's MPC planning N steps ahead over the waypoints ahead (condensed QP, Fig. 2's rows at every "
+        "stage), applying the first",
+        make_horizon_mpc, horizon_mpc_options()}},
+      {"adaptive_mpc",
+       {"horizon_mpc (one step by default) whose model's mass, length, passive-moment and stiffness scales are "
+        "estimated online (RLS, excitation-gated forgetting)",
+        make_adaptive_mpc, adaptive_mpc_options()}},
   };
   return entries;
 }
