@@ -14,7 +14,8 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out=${LIMBMPC_RESULTS_DIR:-results}/planning
 jobs=${LIMBMPC_JOBS:-2}
-[ -x build/limbmpc ] || { echo "build/limbmpc is missing: build it first" >&2; exit 2; }
+bin=${LIMBMPC_BIN:-build/limbmpc}  # a copy of the binary keeps a long run safe from rebuilds
+[ -x "$bin" ] || { echo "$bin is missing: build it first" >&2; exit 2; }
 [ $# -eq 0 ] && set -- arm table1_30 edge passive
 
 # name | --set overrides (space-separated key=value)
@@ -38,7 +39,7 @@ for scenario in "$@"; do
     sets=()
     for kv in ${entry#*|}; do sets+=(--set "$kv"); done
     echo "== $scenario / $name" >&2
-    build/limbmpc run "$config" "${sets[@]}" --jobs "$jobs" --resume --out "$out/$scenario/$name" > /dev/null
+    "$bin" run "$config" "${sets[@]}" --jobs "$jobs" --resume --out "$out/$scenario/$name" > /dev/null
   done
 done
 end=$(date +%s)
