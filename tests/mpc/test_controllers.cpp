@@ -27,7 +27,7 @@ MeasuredState holding_state(const limb::LimbModel& model, double thigh, double s
 TEST(Controllers, TheRegistryKnowsTheBuiltInsAndRefusesUnknownNames) {
   for (const char* name : {"paper_mpc", "paper_mpc_no_force_cost", "paper_mpc_no_friction_cone",
                            "paper_mpc_no_normal_band", "paper_mpc_no_step_limit", "kinematic", "velocity_mpc",
-                           "tracking_mpc"}) {
+                           "tracking_mpc", "horizon_mpc", "adaptive_mpc"}) {
     EXPECT_TRUE(has_controller(name)) << name;
     EXPECT_FALSE(controller_description(name).empty()) << name;
     EXPECT_NE(make_controller(name, paper_context()), nullptr) << name;
@@ -36,7 +36,7 @@ TEST(Controllers, TheRegistryKnowsTheBuiltInsAndRefusesUnknownNames) {
     make_controller("pid", paper_context());
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("known: kinematic, paper_mpc"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("known: adaptive_mpc, horizon_mpc, kinematic, paper_mpc"), std::string::npos) << e.what();
   }
 }
 
