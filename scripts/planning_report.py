@@ -117,7 +117,7 @@ def summarise(rows):
         "pq": statistics.median([num(r["prediction_rms_q"]) for r in reach]) * 1e3 if reach else float("nan"),
         "pf": statistics.median([num(r["prediction_rms_f"]) for r in reach]) if reach else float("nan"),
         "solve": statistics.median(solves_med) * 1e6 if solves_med else float("nan"),
-        "solve99": max(solves_p99) * 1e6 if solves_p99 else float("nan"),
+        "solve99": statistics.median(solves_p99) * 1e6 if solves_p99 else float("nan"),
         "overhead": statistics.median(over) * 100 if over else float("nan"),
         "failures": sorted({r["failure"] for r in reach if not yes(r["success"]) and r["failure"]}),
         "failed_ids": [r["id"] for r in reach if not yes(r["success"])],
@@ -162,7 +162,8 @@ def main(root):
               "the 5 s hold at the goal completed; peak force: the largest paddle force of any trial (N); slip: the "
               "largest slip of any trial (cm); time to goal: median over successful trials (s); prediction error: "
               "median over trials of the one-step prediction RMS error of the joint angles (mrad) and forces (N); "
-              "solve: median over trials of each trial's median controller step time (us), and the largest p99; "
+              "solve: median over trials of each trial's median controller step time (us), and the median of their p99s (one "
+              "preempted step on this shared machine is a trial's p99); "
               "overhead: median over trials of wall time over the trial's own physics, minus 1.", ""]
     for scenario, title in SCENARIOS:
         present = [c for c in CONTROLLERS if (scenario, c) in runs]
