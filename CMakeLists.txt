@@ -12,6 +12,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(LIMBMPC_BUILD_TESTS "Build the ctest suite" ON)
 option(LIMBMPC_BUILD_BENCHMARKS "Build the benchmark programs (bench/)" ON)
 option(LIMBMPC_BUILD_STUDY "Build the hold-study programs (study/)" ON)
+option(LIMBMPC_BUILD_PYTHON "Build the Python module (import limbmpc; needs pybind11-dev, python3-dev)" ON)
+set(LIMBMPC_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and tested with")
+set(LIMBMPC_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where cmake --install puts the Python package (relative to the prefix)")
 option(LIMBMPC_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 option(LIMBMPC_SANITIZE "Build everything with ASan and UBSan (scripts/sanitize.sh)" OFF)
 # Build speed (results/bench/build.md): each target's sources compiled in
@@ -116,6 +120,11 @@ if(LIMBMPC_PCH)
 endif()
 
 add_subdirectory(src)
+
+set(LIMBMPC_PYTHON_BUILT OFF)
+if(LIMBMPC_BUILD_PYTHON AND NOT LIMBMPC_FUZZ AND NOT LIMBMPC_SANITIZE)
+  add_subdirectory(python)
+endif()
 
 if(LIMBMPC_BUILD_TESTS)
   enable_testing()

@@ -4,6 +4,8 @@ function(limbmpc_library name)
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE limbmpc_warnings)
+  # Position-independent: the Python module (python/) links them into a shared object.
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   limbmpc_reuse_pch(${name})
 endfunction()
 
@@ -57,7 +59,7 @@ limbmpc_library(limbmpc_experiment
           experiment/world_setup.cpp experiment/placement.cpp experiment/hold.cpp experiment/path_planner.cpp
           experiment/trial.cpp experiment/metrics.cpp experiment/trial_output.cpp experiment/sweep.cpp
           experiment/manifest.cpp experiment/run_folder.cpp experiment/progress.cpp experiment/runner.cpp
-          experiment/report.cpp experiment/replay.cpp
+          experiment/report.cpp experiment/replay.cpp experiment/model_report.cpp
   DEPS limbmpc_limb limbmpc_common limbmpc_sim limbmpc_mpc)
 
 # QP files (YAML and JSON), a library of its own so that tests and fuzzers can call it.

@@ -145,3 +145,33 @@ add_test(NAME Install.BinaryFindsItsInstalledModels
 # configs/README.md's table of controller options is what `limbmpc schema` prints.
 add_test(NAME Schema.TheReadmesTableIsTheGeneratedOne
          COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/schema_table.sh $<TARGET_FILE:limbmpc>)
+
+# The Python module's tests (pytest under LIMBMPC_PYTHON, one ctest per file)
+# and the quickstart notebook, run top to bottom.
+if(LIMBMPC_PYTHON_BUILT)
+  add_executable(follow_contacts_trial python/follow_contacts_trial.cpp experiment/follow_contacts_controller.cpp)
+  target_link_libraries(follow_contacts_trial PRIVATE limbmpc_experiment limbmpc_warnings)
+  set(python_env PYTHONPATH=${CMAKE_BINARY_DIR}/python LIMBMPC_BINARY=$<TARGET_FILE:limbmpc>
+      LIMBMPC_FOLLOW_CONTACTS=$<TARGET_FILE:follow_contacts_trial> LIMBMPC_SOURCE_DIR=${CMAKE_SOURCE_DIR}
+      PYTHONDONTWRITEBYTECODE=1)
+  foreach(part trials controllers env errors)
+    add_test(NAME Python.${part}
+             COMMAND ${LIMBMPC_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(Python.${part} PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 600)
+  endforeach()
+  find_program(LIMBMPC_JUPYTER jupyter)
+  if(LIMBMPC_JUPYTER)
+    add_test(NAME Python.QuickstartNotebookRuns
+             COMMAND ${LIMBMPC_JUPYTER} nbconvert --to notebook --execute --ExecutePreprocessor.timeout=600
+                     --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks --output quickstart.ipynb
+                     ${CMAKE_SOURCE_DIR}/examples/python/quickstart.ipynb
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(Python.QuickstartNotebookRuns PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 600)
+  else()
+    add_test(NAME Python.QuickstartNotebookRuns
+             COMMAND sh -c "echo 'SKIPPED: jupyter (Debian jupyter-nbconvert, python3-ipykernel) is not installed'; exit 77")
+    set_tests_properties(Python.QuickstartNotebookRuns PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endif()

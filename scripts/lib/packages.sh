@@ -11,6 +11,7 @@ LIMBMPC_BUILD_PACKAGES=(
   libeigen3-dev libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libpng-dev libegl-dev libgl-dev     # off-screen rendering (limbmpc render, filmstrip, video)
   libglfw3-dev                        # limbmpc view's window (linked into limbmpc)
+  pybind11-dev python3-dev python3-numpy  # the Python module (import limbmpc), for /usr/bin/python3
 )
 # What limbmpc render and filmstrip run on: Mesa's EGL and its software renderer.
 LIMBMPC_RENDER_PACKAGES=(libegl-mesa0 libgl1-mesa-dri)
@@ -18,7 +19,10 @@ LIMBMPC_RENDER_PACKAGES=(libegl-mesa0 libgl1-mesa-dri)
 # run as a child process); the Slurm integration test, the GNU Parallel
 # recipe, and limbmpc view's test under a virtual X server (xvfb-run needs
 # xauth, only recommended).
-LIMBMPC_TEST_PACKAGES=(libgtest-dev libgmock-dev ffmpeg slurmctld slurmd slurm-client munge parallel xvfb xauth)
+# The Python module's tests (pytest, pandas for run_sweep's tables) and its
+# notebook run top to bottom (jupyter nbconvert, the python3 kernel).
+LIMBMPC_TEST_PACKAGES=(libgtest-dev libgmock-dev ffmpeg slurmctld slurmd slurm-client munge parallel xvfb xauth
+  python3-pytest python3-pandas jupyter-nbconvert python3-ipykernel)
 # scripts/fuzz.sh: clang's libFuzzer and sanitizer runtimes, llvm-symbolizer for the stacks,
 # /usr/bin/time for each target's CPU time.
 LIMBMPC_FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev llvm-14 time)

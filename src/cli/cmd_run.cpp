@@ -55,14 +55,7 @@ Command add_run_command(CLI::App& app) {
   sub->footer("Exit status: 0 every trial ran (failed trials are results), 1 a trial crashed or --fail-fast stopped, 2 bad input.");
   return {sub, [opt, shard, with] {
             if (!shard->empty()) parse_shard(*shard, *opt);
-            std::vector<std::string> all;
-            const std::string base_limb = experiment::limb_of(opt->config, opt->overrides);
-            for (const std::string& file : *with) {
-              const std::vector<std::string> o = experiment::overrides_from_file(file, base_limb);
-              all.insert(all.end(), o.begin(), o.end());
-            }
-            all.insert(all.end(), opt->overrides.begin(), opt->overrides.end());
-            opt->overrides = std::move(all);
+            opt->overrides = experiment::layered_overrides(opt->config, *with, opt->overrides);
             if (opt->out.empty()) opt->out = "runs/" + std::filesystem::path(opt->config).stem().string();
             return experiment::run_sweep(*opt);
           }};

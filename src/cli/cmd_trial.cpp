@@ -32,15 +32,7 @@ struct TrialOptions {
 };
 
 int run_trial_command(const TrialOptions& opt) {
-  std::vector<std::string> overrides;
-  const std::string base_limb = experiment::limb_of(opt.config, opt.set);
-  for (const std::string& file : opt.with) {
-    const std::vector<std::string> o = experiment::overrides_from_file(file, base_limb);
-    overrides.insert(overrides.end(), o.begin(), o.end());
-  }
-  overrides.insert(overrides.end(), opt.set.begin(), opt.set.end());
-  const experiment::Config config = opt.config.empty() ? experiment::parse_config("", "<defaults>", overrides)
-                                                       : experiment::load_config(opt.config, overrides);
+  const experiment::Config config = experiment::load_layered_config(opt.config, opt.with, opt.set);
   experiment::check_out_is_a_folder(opt.out);  // before the trial runs, not after
   if (!opt.video.empty()) {
     check_video_output(opt.video, opt.video_settings);
@@ -56,14 +48,8 @@ int run_trial_command(const TrialOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const experiment::TrialResult result = experiment::run_trial(scene, config, hooks);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  experiment::TrialMeta meta;
-  meta.identity.id = std::filesystem::path(opt.out).filename().string();
-  meta.identity.goal = config.protocol.goal;
-  meta.identity.config_hash = experiment::hash_text(experiment::config_identity(config));
   // trial.yaml first: with it the folder can be re-simulated (limbmpc video, view).
-  std::filesystem::create_directories(opt.out);
-  write_file_atomically(std::filesystem::path(opt.out) / "trial.yaml", experiment::dump_config(config));
-  experiment::write_trial(opt.out, result, meta);
+  const experiment::TrialMeta meta = experiment::write_trial_folder(opt.out, config, result);
   std::ifstream summary(std::filesystem::path(opt.out) / "summary.json");
   std::cout << summary.rdbuf();
   const int status = result.metrics.success ? kExitOk : kExitFailure;

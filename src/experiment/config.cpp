@@ -764,4 +764,22 @@ limb::LimbParams controller_limb(const Config& config) {
                    config.model.passive_moments, config.model.passive_scale);
 }
 
+std::vector<std::string> layered_overrides(const std::string& path, const std::vector<std::string>& with,
+                                           const std::vector<std::string>& set) {
+  std::vector<std::string> all;
+  const std::string base_limb = limb_of(path, set);
+  for (const std::string& file : with) {
+    const std::vector<std::string> o = overrides_from_file(file, base_limb);
+    all.insert(all.end(), o.begin(), o.end());
+  }
+  all.insert(all.end(), set.begin(), set.end());
+  return all;
+}
+
+Config load_layered_config(const std::string& path, const std::vector<std::string>& with,
+                           const std::vector<std::string>& set) {
+  const std::vector<std::string> overrides = layered_overrides(path, with, set);
+  return path.empty() ? parse_config("", "<defaults>", overrides) : load_config(path, overrides);
+}
+
 }  // namespace limbmpc::experiment

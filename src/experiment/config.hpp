@@ -171,6 +171,17 @@ Config default_config(const std::string& limb);
 // (controller.limits.elbow) is accepted over an arm config.
 std::vector<std::string> overrides_from_file(const std::string& path, const std::string& base_limb = "");
 
+// Every override a command's --with files and --set assignments make, in
+// the order they apply: each --with file (validated for the limb `path` and
+// `set` name) as overrides, then `set`. The CLI's trial and run and the
+// Python module lay configs this way.
+std::vector<std::string> layered_overrides(const std::string& path, const std::vector<std::string>& with,
+                                           const std::vector<std::string>& set);
+// The config `path` names ("": the defaults, named "<defaults>" in errors)
+// with `with` and `set` laid over it (layered_overrides).
+Config load_layered_config(const std::string& path, const std::vector<std::string>& with,
+                           const std::vector<std::string>& set);
+
 // The limb a YAML tree names (`limb: x` or `limb: {name: x}`), "" for none.
 std::string limb_name(const YAML::Node& root);
 // The limb a config tree read from `file` moves (a limb file made relative

@@ -150,10 +150,13 @@ class TrialRunner {
     // the true state; the stage starts here, its delay line full of now.
     if (sensed_on_) sensing_.reset(reading_);
     out.sensed = sensed_on_;
-    const std::unique_ptr<mpc::LimbController> made = mpc::make_controller(
-        config_.controller.type, mpc::ControllerContext{model_.params(), config_.controller.mpc, hooks_.qp_record,
-                                                        config_.controller.options_of(config_.controller.type)});
-    mpc::LimbController& controller = *made;
+    std::unique_ptr<mpc::LimbController> made;
+    if (hooks_.controller == nullptr)
+      made = mpc::make_controller(config_.controller.type,
+                                  mpc::ControllerContext{model_.params(), config_.controller.mpc, hooks_.qp_record,
+                                                         config_.controller.options_of(config_.controller.type)});
+    mpc::LimbController& controller = hooks_.controller != nullptr ? *hooks_.controller : *made;
+    controller_name_ = hooks_.controller != nullptr ? "agent" : config_.controller.type;
     out.diagnostic_names = controller.diagnostic_names();
     const double move_cap = config_.protocol.cap_factor * std::max(m.allowed_time, period_);
     const double hold_cap = config_.protocol.cap_factor * std::max(config_.protocol.hold_time, period_);
@@ -163,6 +166,7 @@ class TrialRunner {
       return finish(out);
     m.reached_goal = true;
     m.time_to_goal = on_grid(elapsed() - phase_start);
+    if (hooks_.lift_only) return finish(out);
     if (!hold(controller, Phase::hold_goal, goal, hold_cap, out, m.held_goal, m.hold_goal_deviation))
       return finish(out);
     phase_start = elapsed();
@@ -226,6 +230,7 @@ class TrialRunner {
     }
     out.metrics.platform_contact |= reading_.leg_touches_platform;
     out.metrics.max_trunk_displacement = std::max(out.metrics.max_trunk_displacement, reading_.trunk_displacement);
+    if (started_ && hooks_.observer != nullptr) hooks_.observer->on_control(reading_, phase_);
     return true;
   }
 
@@ -243,7 +248,18 @@ class TrialRunner {
       for (int i = 0; i < n_paddles(); ++i) state_.force.segment<2>(2 * i) = reading_.paddles[i].force;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    controller.step(mpc::ControlInstant{reading_time(), period_}, state_, target - state_.q, step_);
+    try {
+      controller.step(mpc::ControlInstant{reading_time(), period_}, state_, target - state_.q, step_);
+      check_step_sizes();
+    } catch (const std::exception& e) {
+      // A controller that throws (a Python one that raises) fails the trial,
+      // which says which controller, at which step, and why.
+      const std::string name = record ? controller_name_ : config_.controller.settle;
+      out.metrics.failure = "controller " + name + " failed at step " +
+                            std::to_string(record ? out.metrics.mpc_steps + 1 : 0) + " (t = " +
+                            format_number(reading_time()) + " s, " + to_string(phase) + "): " + e.what();
+      return false;
+    }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (int i = 0; i < n_paddles(); ++i)
       world_.controller().set_equilibrium(i, world_.controller().equilibrium(i) + step_.dx_eq.segment<2>(2 * i));
@@ -347,6 +363,19 @@ class TrialRunner {
 
   int n_paddles() const { return limb_.paddle_count(); }
 
+  // A step's vectors as the limb needs them (a controller written elsewhere,
+  // in Python, may get them wrong): throws saying which and how.
+  void check_step_sizes() const {
+    const auto check = [](const char* what, Eigen::Index got, Eigen::Index want, const char* of) {
+      if (got != want)
+        throw std::length_error(std::string(what) + " has " + std::to_string(got) + " values, the limb needs " +
+                                std::to_string(want) + " (" + of + ")");
+    };
+    check("dx_eq", step_.dx_eq.size(), 2 * n_paddles(), "x and z per paddle");
+    check("q_predicted", step_.q_predicted.size(), limb_.link_count(), "one per link");
+    check("f_predicted", step_.f_predicted.size(), 2 * n_paddles(), "x and z per paddle");
+  }
+
   TrialResult& finish(TrialResult& out) {
     compute_metrics(config_, out);
     out.metrics.simulated_time = elapsed();
@@ -372,6 +401,7 @@ class TrialRunner {
   const sim::LimbDescription& limb_;
   std::vector<double> no_contact_since_;  // per paddle: when it lost contact (-1: it has contact)
   std::vector<limb::JointVector> corners_;  // the path's corners, start to goal
+  std::string controller_name_;  // the trial proper's, for failure texts
 };
 
 }  // namespace

@@ -107,17 +107,31 @@ class TrialObserver {
  public:
   virtual ~TrialObserver() = default;
   virtual void on_step(const sim::World& world, Phase phase, double trial_start) = 0;
+  // At every control instant of the trial proper, before the controller is
+  // asked: the reading the instant's checks and records use (LimbEnv's
+  // observations and rewards).
+  virtual void on_control(const sim::Measurement& reading, Phase phase) {
+    (void)reading;
+    (void)phase;
+  }
 };
 
 // Optional ways in: `qp_record` receives every QP the trial's MPC assembled,
 // in order (benchmarks); `observer` sees every physics step.
+// `controller` replaces the config's controller in the trial proper (the
+// settle still uses controller.settle): LimbEnv's agent steps through it.
+// `lift_only` ends the trial when the lift reaches the goal (LimbEnv's
+// episodes).
 struct TrialHooks {
   std::vector<qp::Problem>* qp_record = nullptr;
   TrialObserver* observer = nullptr;
+  mpc::LimbController* controller = nullptr;
+  bool lift_only = false;
 };
 
 // Runs a trial. Never throws for a trial that fails: that is a result with a
-// reason. Throws only for a config that cannot describe a trial (and
+// reason (a controller whose step throws, a Python one that raises, makes a
+// failed trial naming the controller, the step and the error). Throws only for a config that cannot describe a trial (and
 // sim::MujocoError when MuJoCo itself fails).
 TrialResult run_trial(const sim::Scene& scene, const Config& config, const TrialHooks& hooks = {});
 

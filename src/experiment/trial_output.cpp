@@ -5,6 +5,7 @@
 #include "common/atomic_file.hpp"
 #include "common/number_format.hpp"
 #include "common/version.hpp"
+#include "experiment/config_dump.hpp"
 
 namespace limbmpc::experiment {
 namespace {
@@ -165,6 +166,22 @@ void write_trial(const std::filesystem::path& dir, const TrialResult& trial, con
   write_timing_csv(dir / "timing.csv", trial);
   write_summary_json(dir / "summary.json", trial, meta);  // last: its presence means complete
   sync_directory(dir);
+}
+
+TrialMeta standalone_trial_meta(const std::filesystem::path& dir, const Config& config) {
+  TrialMeta meta;
+  meta.identity.id = dir.filename().string();
+  meta.identity.goal = config.protocol.goal;
+  meta.identity.config_hash = hash_text(config_identity(config));
+  return meta;
+}
+
+TrialMeta write_trial_folder(const std::filesystem::path& dir, const Config& config, const TrialResult& trial) {
+  const TrialMeta meta = standalone_trial_meta(dir, config);
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "trial.yaml", dump_config(config));
+  write_trial(dir, trial, meta);
+  return meta;
 }
 
 }  // namespace limbmpc::experiment

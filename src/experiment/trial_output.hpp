@@ -33,4 +33,11 @@ void write_timing_csv(const std::filesystem::path& path, const TrialResult& tria
 // folder is synced.
 void write_trial(const std::filesystem::path& dir, const TrialResult& trial, const TrialMeta& meta);
 
+// Who a trial run on its own is (`limbmpc trial --out DIR`, Python's
+// run_trial(out=DIR)): id the folder's name, its goal and config hash.
+TrialMeta standalone_trial_meta(const std::filesystem::path& dir, const Config& config);
+// A trial run on its own, written as `limbmpc trial` writes it: trial.yaml
+// first (with it the folder can be re-simulated), then write_trial.
+TrialMeta write_trial_folder(const std::filesystem::path& dir, const Config& config, const TrialResult& trial);
+
 }  // namespace limbmpc::experiment
