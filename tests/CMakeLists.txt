@@ -161,6 +161,9 @@ if(LIMBMPC_PYTHON_BUILT)
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(Python.${part} PROPERTIES ENVIRONMENT "${python_env}" TIMEOUT 600)
   endforeach()
+  add_test(NAME Install.PythonPackageFindsItsInstalledModels
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install_python.sh ${CMAKE_BINARY_DIR}
+                   ${LIMBMPC_PYTHON_INTERPRETER})
   find_program(LIMBMPC_JUPYTER jupyter)
   if(LIMBMPC_JUPYTER)
     add_test(NAME Python.QuickstartNotebookRuns

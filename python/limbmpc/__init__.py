@@ -10,7 +10,7 @@ from pathlib import Path as _Path
 # An installed package (<prefix>/lib/python3/dist-packages/limbmpc) finds the
 # scenes and limb files in <prefix>/share/limbmpc/models, as bin/limbmpc does.
 if "LIMBMPC_MODELS" not in _os.environ:
-    for _up in (3, 4):
+    for _up in (3, 4, 5):
         _parents = _Path(__file__).resolve().parents
         if len(_parents) > _up:
             _models = _parents[_up] / "share" / "limbmpc" / "models"

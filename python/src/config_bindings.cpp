@@ -63,8 +63,10 @@ py::object to_python(const YAML::Node& node) {
 void PyConfig::reload() { config = experiment::load_layered_config(path, with, set); }
 
 py::object json_to_python(const Json& j) {
-  static py::object loads = py::module_::import("json").attr("loads");
-  return loads(json_text(j));
+  // Never freed: a static py::object would be released after the
+  // interpreter has finalised, which crashes at exit.
+  static const py::object* loads = new py::object(py::module_::import("json").attr("loads"));
+  return (*loads)(json_text(j));
 }
 
 void bind_config(py::module_& m) {

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "bindings.hpp"
+#include "common/number_format.hpp"
 #include "experiment/replay.hpp"
 #include "experiment/scene_source.hpp"
 #include "experiment/trial.hpp"
@@ -103,7 +104,7 @@ class EnvEngine final : public experiment::TrialObserver, public mpc::LimbContro
   }
 
   // One control period: (observation, reward, terminated, truncated).
-  py::tuple step(const py::array_t<double, py::array::c_style | py::array::forcecast>& action) {
+  py::tuple act(const py::array_t<double, py::array::c_style | py::array::forcecast>& action) {
     if (!running_) throw std::runtime_error("LimbEnv.step before reset()");
     if (finished_) throw std::runtime_error("LimbEnv.step after the episode ended: call reset()");
     if (action.size() != action_.size())
@@ -158,19 +159,21 @@ class EnvEngine final : public experiment::TrialObserver, public mpc::LimbContro
     return d;
   }
 
-  // Success: lift episodes reach the goal with the slip within metrics.max_slip
-  // and no failure; whole-trial episodes are the protocol's success.
-  bool success() const {
-    if (!finished_ || truncated_) return false;
-    if (!lift_only_) return result_.metrics.success;
-    return result_.metrics.reached_goal && result_.metrics.failure.empty() &&
-           result_.metrics.max_slip_cm <= 100.0 * config_.metrics.max_slip;
-  }
-  std::string failure() const {
-    if (truncated_) return "time limit (" + std::to_string(time_limit_) + " s)";
-    if (lift_only_ && result_.metrics.reached_goal && result_.metrics.failure.empty() && !success())
-      return "slip " + std::to_string(result_.metrics.max_slip_cm) + " cm over the limit";
-    return result_.metrics.failure;
+  // Success: a lift episode reaches the goal within the allowed time T with
+  // every paddle's slip within metrics.max_slip (the paper's criteria, Sec.
+  // IV-E, for the lift alone); a whole-trial episode is the protocol's success.
+  bool success() const { return lift_failure().empty() && finished_ && !truncated_; }
+  std::string failure() const { return lift_failure(); }
+  std::string lift_failure() const {
+    if (truncated_) return "time limit (" + format_number(time_limit_) + " s)";
+    if (!finished_) return "";
+    const experiment::TrialMetrics& m = result_.metrics;
+    if (!lift_only_) return m.failure;
+    if (!m.reached_goal) return m.failure;
+    if (!(m.max_slip_cm <= 100.0 * config_.metrics.max_slip))
+      return "slip above " + format_number(100.0 * config_.metrics.max_slip) + " cm";
+    if (!(m.time_to_goal < m.allowed_time)) return "goal reached after the allowed time";
+    return "";
   }
 
   // Physics wall time of this episode so far (MuJoCo's steps and the impedance law).
@@ -345,7 +348,7 @@ void bind_env(py::module_& m) {
       .def(py::init<const PyConfig&, bool, double, RewardWeights>(), py::arg("config"), py::arg("lift_only"),
            py::arg("time_limit"), py::arg("weights"))
       .def("reset", &EnvEngine::reset, py::arg("seed") = std::nullopt)
-      .def("step", &EnvEngine::step)
+      .def("step", &EnvEngine::act)
       .def("info", &EnvEngine::info)
       .def("render", &EnvEngine::render, py::arg("width"), py::arg("height"))
       .def_property_readonly("observation_size", &EnvEngine::observation_size)

@@ -9,6 +9,7 @@
 #include "experiment/scene_source.hpp"
 #include "common/json.hpp"
 #include "experiment/config.hpp"
+#include "experiment/model_report.hpp"
 #include "experiment/placement.hpp"
 #include "experiment/world_setup.hpp"
 #include "limb/equilibrium.hpp"

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# The learning baseline (issue 21): augmented random search on a linear
+# policy over LimbEnv (examples/python/random_search.py), trained to lift
+# the leg to Goal 1, then run as a Python controller against the paper's
+# MPC on Fig. 4's 25 goals (configs/paper_fig4.yaml). Writes
+# results/python/: ars/learning_curve.csv and policy.json, goals25/ (each
+# controller's summary.csv and their comparison), the plots and README.md,
+# the report, written from those files. The run folders (per-trial
+# steps.csv) stay in runs/python_baseline/, not in results/.
+#   scripts/python_baseline.sh            # the budget below
+#   ARS_ARGS="--iterations 4" scripts/python_baseline.sh   # a quicker look
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/lib/packages.sh
+limbmpc_study_setup
+cmake --build build -j"$(nproc)" --target limbmpc_python
+
+out=$(limbmpc_results_dir)/python
+runs=runs/python_baseline
+export PYTHONPATH=$PWD/build/python
+py=/usr/bin/python3
+start=$(date +%s)
+# shellcheck disable=SC2086
+$py examples/python/random_search.py --out "$out/ars" ${ARS_ARGS:-}
+$py scripts/python_baseline.py evaluate --policy "$out/ars/policy.json" --runs "$runs" --out "$out/goals25"
+limbmpc_write_wall_time "$out/wall_time.txt" "scripts/python_baseline.sh" "$(( $(date +%s) - start ))"
+$py scripts/python_baseline.py report "$out"
