@@ -22,11 +22,14 @@ set(LIMBMPC_PYTHON_BUILT ON PARENT_SCOPE)
 set(LIMBMPC_PYTHON_INTERPRETER ${Python_EXECUTABLE} PARENT_SCOPE)
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/limbmpc)
-pybind11_add_module(limbmpc_python MODULE
+# NO_EXTRAS: without pybind11's link-time optimisation, which made every
+# relink take minutes and bought nothing measurable (the work is in the
+# static libraries); symbols hidden as pybind11 advises.
+pybind11_add_module(limbmpc_python MODULE NO_EXTRAS
   src/module.cpp src/config_bindings.cpp src/trial_bindings.cpp src/controller_bindings.cpp src/env_bindings.cpp)
 target_link_libraries(limbmpc_python PRIVATE limbmpc_experiment limbmpc_render limbmpc_warnings)
 set_target_properties(limbmpc_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir}
-                      UNITY_BUILD OFF)
+                      UNITY_BUILD OFF CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # The package's Python files, copied beside _core (a changed file re-copies on the next build).
 file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/limbmpc/*.py)

@@ -118,7 +118,9 @@ def report(args):
         "random directions, the step scaled by the returns' standard deviation) on a linear policy over "
         "`limbmpc.LimbEnv` (episode = the lift from the start pose to the default config's goal, Goal 1 "
         "(0.628, 0.385) rad; docs/python.md gives the observation, action and reward). "
-        "Features phi = [(waypoint - q) / 0.05 rad, q, f / 100 N, 1], action = step_limit * clip(Theta phi, -1, 1), "
+        + ("Features phi = (waypoint - q) / 0.05 rad" if s.get("features", "error") == "error" else
+           "Features phi = [(waypoint - q) / 0.05 rad, q, f / 100 N, 1]") +
+        ", action = step_limit * clip(Theta phi, -1, 1), "
         f"Theta {len(policy['theta'])} x {len(policy['theta'][0])} from zero. Budget: {s['iterations']} iterations of "
         f"N = {s['directions']}, b = {s['top']}, nu = {s['noise']}, alpha = {s['step_size']}, episodes capped at "
         f"{s['time_limit']} s of trial time, {curve[-1]['episodes']} episodes in all "

@@ -4,10 +4,11 @@ reinforcement learning", NeurIPS 2018; their V1-t: top-b directions, reward
 scaled by its standard deviation) on a linear policy over LimbEnv, learning
 to lift the leg from the start pose to Goal 1 (the default config's goal).
 
-The policy is linear in fixed features of the observation,
-    phi = [(waypoint - q) / 0.05 rad, q, f / 100 N, 1],
-    action = step_limit * clip(Theta phi, -1, 1),
-so Theta (2n x (2m + 2n + 1)) is O(1). Episodes of one iteration run two at
+The policy is linear in the waypoint error, scaled so that Theta is O(1):
+    phi = (waypoint - q) / 0.05 rad,   action = step_limit * clip(Theta phi, -1, 1),
+Theta 2n x m (8 numbers for the leg), from zero. (--features full adds the
+angles, the forces / 100 N and a bias: 2n x (2m + 2n + 1); in a first try it
+learned more slowly, its updates soon losing a paddle's contact.) Episodes of one iteration run two at
 a time in Python threads (LimbEnv releases the GIL while physics runs).
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/random_search.py --out results/python/ars
@@ -34,12 +35,15 @@ ANGLE_SCALE = 0.05   # rad: waypoint errors in units of this
 FORCE_SCALE = 100.0  # N
 
 
-def features(q, waypoint, force):
+def features(q, waypoint, force, full=False):
+    if not full:
+        return (waypoint - q) / ANGLE_SCALE
     return np.concatenate([(waypoint - q) / ANGLE_SCALE, q, force / FORCE_SCALE, [1.0]])
 
 
 def policy_action(theta, q, waypoint, force, step_limit):
-    return step_limit * np.clip(theta @ features(q, waypoint, force), -1.0, 1.0)
+    full = theta.shape[1] != len(q)  # the feature set Theta was made for
+    return step_limit * np.clip(theta @ features(q, waypoint, force, full), -1.0, 1.0)
 
 
 def episode(env, theta, seed):
@@ -59,7 +63,7 @@ def train(args):
     cfg = limbmpc.load_config(args.config, set=args.set)
     envs = [limbmpc.LimbEnv(cfg, time_limit=args.time_limit) for _ in range(args.threads)]
     m, n = envs[0].links, envs[0].paddles
-    theta = np.zeros((2 * n, 2 * m + 2 * n + 1))
+    theta = np.zeros((2 * n, 2 * m + 2 * n + 1) if args.features == "full" else (2 * n, m))
     rng = np.random.default_rng(args.seed)
     pool = ThreadPoolExecutor(max_workers=args.threads)
     rows, episodes, t0 = [], 0, time.time()
@@ -109,9 +113,10 @@ def main(argv=None):
     p.add_argument("--iterations", type=int, default=15)
     p.add_argument("--directions", type=int, default=8, help="N: random directions per iteration")
     p.add_argument("--top", type=int, default=4, help="b: the best directions used")
-    p.add_argument("--noise", type=float, default=0.3, help="nu: exploration noise")
-    p.add_argument("--step-size", type=float, default=0.5, help="alpha")
+    p.add_argument("--noise", type=float, default=0.15, help="nu: exploration noise")
+    p.add_argument("--step-size", type=float, default=0.04, help="alpha")
     p.add_argument("--time-limit", type=float, default=40.0, help="s of trial time per episode")
+    p.add_argument("--features", choices=["error", "full"], default="error")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--out", default=None, help="folder for learning_curve.csv and policy.json")

@@ -34,7 +34,14 @@ def test_an_unknown_controller_is_refused(tmp_path):
     with pytest.raises(limbmpc.ConfigError) as e:
         limbmpc.load_config(None, set={"controller.type": "no_such_controller"})
     assert "no_such_controller" in str(e.value) and "paper_mpc" in str(e.value)
-    assert str(e.value) == cli_error("trial", "--set", "controller.type=no_such_controller", "--out", tmp_path / "x")
+    cli_text = cli_error("trial", "--set", "controller.type=no_such_controller", "--out", tmp_path / "x")
+    # The CLI's text, whose list of controllers also names those this process registered in Python.
+    python_only = sorted(set(limbmpc.controller_names()) - set(cli_text.split("one of ")[1].split(" (got")[0].split(", ")))
+    expected = cli_text
+    if python_only:
+        names = ", ".join(sorted(limbmpc.controller_names()))
+        expected = cli_text.split("one of ")[0] + "one of " + names + " (got" + cli_text.split(" (got")[1]
+    assert str(e.value) == expected
 
 
 def test_an_out_folder_that_is_a_file_is_refused_before_the_trial(tmp_path):
