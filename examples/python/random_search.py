@@ -7,8 +7,11 @@ to lift the leg from the start pose to Goal 1 (the default config's goal).
 The policy is linear in the waypoint error, scaled so that Theta is O(1):
     phi = (waypoint - q) / 0.05 rad,   action = step_limit * clip(Theta phi, -1, 1),
 Theta 2n x m (8 numbers for the leg), from zero. (--features full adds the
-angles, the forces / 100 N and a bias: 2n x (2m + 2n + 1); in a first try it
-learned more slowly, its updates soon losing a paddle's contact.) Episodes of one iteration run two at
+angles, the forces / 100 N and a bias: 2n x (2m + 2n + 1).) Earlier tries,
+with the full features and nu = 0.3, alpha = 0.5, and with these features and
+nu = 0.15, alpha = 0.04, took steps that lost a paddle's contact within a few
+iterations and did not recover in the iterations they were given; the
+defaults take smaller ones. Episodes of one iteration run two at
 a time in Python threads (LimbEnv releases the GIL while physics runs).
 
     PYTHONPATH=build/python /usr/bin/python3 examples/python/random_search.py --out results/python/ars
@@ -113,9 +116,9 @@ def main(argv=None):
     p.add_argument("--iterations", type=int, default=15)
     p.add_argument("--directions", type=int, default=8, help="N: random directions per iteration")
     p.add_argument("--top", type=int, default=4, help="b: the best directions used")
-    p.add_argument("--noise", type=float, default=0.15, help="nu: exploration noise")
-    p.add_argument("--step-size", type=float, default=0.04, help="alpha")
-    p.add_argument("--time-limit", type=float, default=40.0, help="s of trial time per episode")
+    p.add_argument("--noise", type=float, default=0.05, help="nu: exploration noise")
+    p.add_argument("--step-size", type=float, default=0.03, help="alpha")
+    p.add_argument("--time-limit", type=float, default=32.0, help="s of trial time per episode")
     p.add_argument("--features", choices=["error", "full"], default="error")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=1)

@@ -3,18 +3,21 @@ import csv
 import io
 import math
 import os
+import sys
 from pathlib import Path
 
-import numpy as np
-
 from . import _core
+
+# numpy is imported where it is first needed, not by `import limbmpc`
+# (it is most of the import's time: results/bench/python.md).
 
 
 def _yaml(value):
     """A Python value as the YAML text --set takes (key=value)."""
-    if isinstance(value, np.ndarray):
+    np = sys.modules.get("numpy")  # a numpy value can only come from a loaded numpy
+    if np is not None and isinstance(value, np.ndarray):
         value = value.tolist()
-    elif isinstance(value, np.generic):
+    elif np is not None and isinstance(value, np.generic):
         value = value.item()
     if isinstance(value, bool):
         return "true" if value else "false"
@@ -138,6 +141,7 @@ def _as_config(config):
 
 
 def _parse_csv(text):
+    import numpy as np
     rows = list(csv.reader(io.StringIO(text)))
     if not rows:
         return {}
@@ -234,6 +238,7 @@ def model(config=None, q=None, world=False, geometric=False):
     """What `limbmpc model --q ...` prints, with its vectors and matrices as
     numpy arrays: g, dg_dq, h, dh_dq, contact points x, normals, tangents, J,
     dq_dxeq (Eq. 17), df_dxeq (Eq. 19), condition_number, parameters."""
+    import numpy as np
     if q is None:
         raise TypeError("model() needs q, one angle per link")
     c = _as_config(config)

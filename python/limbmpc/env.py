@@ -10,8 +10,6 @@ documents the reward and the episode's end.
 """
 import math
 
-import numpy as np
-
 from . import _core
 from .api import _as_config
 
@@ -20,7 +18,8 @@ class Box:
     """A box of float64 vectors (gymnasium.spaces.Box's low, high, shape,
     dtype, sample(), seed(), contains()), used when gymnasium is not importable."""
 
-    def __init__(self, low, high, shape, dtype=np.float64, seed=None):
+    def __init__(self, low, high, shape, dtype="float64", seed=None):
+        import numpy as np
         self.shape = tuple(shape)
         self.dtype = np.dtype(dtype)
         self.low = np.broadcast_to(np.asarray(low, dtype=self.dtype), self.shape).copy()
@@ -28,11 +27,13 @@ class Box:
         self.np_random = np.random.default_rng(seed)
 
     def seed(self, seed=None):
+        import numpy as np
         self.np_random = np.random.default_rng(seed)
         return [seed]
 
     def sample(self):
         """Uniform within finite bounds; normal where a bound is infinite."""
+        import numpy as np
         low, high = self.low, self.high
         finite = np.isfinite(low) & np.isfinite(high)
         out = self.np_random.normal(size=self.shape)
@@ -41,6 +42,7 @@ class Box:
         return out.astype(self.dtype)
 
     def contains(self, x):
+        import numpy as np
         x = np.asarray(x)
         return x.shape == self.shape and bool(np.all(x >= self.low) and np.all(x <= self.high))
 
@@ -49,6 +51,7 @@ class Box:
 
 
 def _box(low, high, shape):
+    import numpy as np
     try:
         import gymnasium.spaces
         return gymnasium.spaces.Box(low=np.asarray(low, dtype=np.float64), high=np.asarray(high, dtype=np.float64),
@@ -89,6 +92,7 @@ class LimbEnv:
         self.render_mode = render_mode
         self.width, self.height = int(width), int(height)
         self.time_limit = math.inf if time_limit is None else float(time_limit)
+        import numpy as np
         self._engine = _core.EnvEngine(self.config._c, episode == "lift", self.time_limit, weights)
         m, n = self._engine.links, self._engine.paddles
         self.links, self.paddles = m, n
