@@ -139,8 +139,11 @@ def report(args):
     lines += [
         "",
         f"The best policy's return was {float(best['return']):.2f} (iteration {best['iteration']}); the final one "
-        + ("reaches Goal 1 from the start pose within the slip limit." if last["success"] == "1" else
-           "does **not** reach Goal 1 within the budget" + (" (an earlier iterate did)." if reached else ".")),
+        + ("reaches Goal 1 from the start pose within the allowed time and the slip limit." if last["success"] == "1"
+           else (f"reaches Goal 1 from the start pose but does **not** succeed: {last['failure']} (T = the "
+                 "movement's allowed time, Sec. IV-E)" if last["reached_goal"] == "1" else
+                 "does **not** reach Goal 1 within the budget")
+           + (" (an earlier iterate succeeded)." if reached else "; no iterate succeeded.")),
         "",
         "## The learned policy against the paper's MPC on Fig. 4's 25 goals (goals25/, goals25.png)",
         "",
