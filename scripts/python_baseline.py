@@ -158,6 +158,16 @@ def report(args):
         "| goal (thigh, shank) | " + " | ".join(f"{c}: success, peak force (N), max slip (cm)" for c in controllers) + " |",
         "|---|" + "---|" * len(controllers),
     ]
+    # The MPC's rows against the paper reproduction's (results/paper/fig4), when that folder is there.
+    paper = ROOT / "results" / "paper" / "fig4" / "summary.csv"
+    mine = d / "goals25" / "paper_mpc_summary.csv"
+    if paper.exists() and mine.exists():
+        a = {r["id"]: r for r in read_csv(paper)}
+        b = {r["id"]: r for r in read_csv(mine)}
+        keys = [k for k in next(iter(b.values())) if k != "git_commit"]
+        differ = sum(1 for i in b if i not in a or any(a[i].get(k) != b[i][k] for k in keys))
+        lines[-3:-3] = ["", f"The paper_mpc rows are results/paper/fig4/summary.csv's: {differ} of {len(b)} rows differ "
+                        "(every column but git_commit compared).", ""]
     ids = [r["id"] for r in by[controllers[0]]]
     for i in ids:
         cells = []
