@@ -16,16 +16,27 @@
 //     same states (a copy of each state solved both ways; MuJoCo 2.2 has no
 //     timer of its own for noslip).
 //
-//   build/bench/bench_sim [--seconds S] [--baseline FILE] [--scene FILE]
+//   - monitor: what the trial's 1 kHz metrics add to a step (issue 22): a
+//     reading every step (sim::Sensor) and experiment::StepMonitor::update,
+//     as blocks of World::step(&reading) + update against blocks of bare
+//     World::step on the same world, alternating; and update alone.
+//
+//   build/bench/bench_sim [--seconds S] [--baseline FILE] [--scene FILE] [--md FILE]
+// --md writes the monitor's table (with machine, load and commit) to FILE.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <thread>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "common/version.hpp"
 #include "experiment/placement.hpp"
+#include "experiment/step_monitor.hpp"
 #include "sim/sensing.hpp"
 #include "sim/world.hpp"
 
@@ -54,6 +65,8 @@ struct Case {
   int noslip_samples = 0;
   int ncon = 0, nefc = 0;
   double sensing_us = 0.0;
+  std::vector<double> plain_us, monitored_us;  // per-block means of the monitor comparison
+  double update_us = 0.0;                      // StepMonitor::update alone
 };
 
 double median(std::vector<double> v) {
@@ -123,17 +136,59 @@ void time_sensing(Case& c, int repeats) {
   c.sensing_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / repeats;
 }
 
+// Blocks of plain steps against blocks of steps read and monitored, alternating.
+void time_monitor(Case& c, int blocks, int steps) {
+  sim::World& w = *c.world;
+  const int paddles = w.scene().ids().paddle_count();
+  experiment::StepMonitor monitor(paddles, 1.0);
+  sim::Measurement reading;
+  w.step(&reading);
+  for (int b = 0; b < blocks; ++b) {
+    auto t0 = Clock::now();
+    for (int k = 0; k < steps; ++k) w.step();
+    c.plain_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / steps);
+    t0 = Clock::now();
+    for (int k = 0; k < steps; ++k) {
+      w.step(&reading);
+      monitor.update(reading, w.time());
+    }
+    c.monitored_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / steps);
+  }
+  const int repeats = 200000;
+  const auto t0 = Clock::now();
+  for (int r = 0; r < repeats; ++r) monitor.update(reading, r * 1e-3);
+  c.update_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / repeats;
+  if (monitor.max_force() < 0.0) std::abort();  // keeps the loop
+}
+
+std::string first_line(const char* path) {
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);
+  return line;
+}
+
+std::string cpu_model() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown CPU";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   double seconds = 10.0;
   std::string baseline = LIMBMPC_SOURCE_DIR "/bench/scenes/supine_human_17715cc.xml";
   std::string current = sim::default_scene_path();
+  std::string md;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--seconds") seconds = std::atof(argv[i + 1]);
     else if (a == "--baseline") baseline = argv[i + 1];
     else if (a == "--scene") current = argv[i + 1];
+    else if (a == "--md") md = argv[i + 1];
   }
   mjcb_time = now_us;
   const sim::Scene old_scene = sim::Scene::load(baseline), new_scene = sim::Scene::load(current);
@@ -155,6 +210,8 @@ int main(int argc, char** argv) {
     time_noslip(c, 500);
     time_sensing(c, 20000);
   }
+  for (int b = 0; b < blocks; ++b)
+    for (Case& c : cases) time_monitor(c, 1, per_block);
 
   std::printf("scenes: 17715cc = %s\n        current = %s\n", baseline.c_str(), current.c_str());
   std::printf("%d blocks of %d steps per scene and pose, alternating; medians of the block means (us per step)\n\n",
@@ -179,6 +236,34 @@ int main(int argc, char** argv) {
   }
   std::printf("(kinematics, inertia, collision, make, project, constraint: MuJoCo's timers per step over the closed\n"
               " loop; noslip: the constraint stage's extra cost with noslip on the same states; sensing: one reading)\n");
+  // The 1 kHz metrics' cost: a reading and a monitor update every step.
+  std::ostringstream t;
+  t << "| pose | scene | plain step (us) | read + monitored step (us) | overhead (us) | overhead (% of the step) | "
+       "update alone (us) |\n|---|---|---|---|---|---|---|\n";
+  for (const Case& c : cases) {
+    const double plain = median(c.plain_us), with = median(c.monitored_us);
+    char row[256];
+    std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.2f | %.3f | %.2f | %.4f |\n", c.pose.name, c.label.c_str(),
+                  plain, with, with - plain, 100.0 * (with - plain) / plain, c.update_us);
+    t << row;
+  }
+  std::printf("\n1 kHz metrics (medians of %d alternating blocks of %d steps):\n%s", blocks, per_block,
+              t.str().c_str());
+  if (!md.empty()) {
+    std::ofstream f(md);
+    f << "# The cost of the 1 kHz metrics\n\n"
+      << "Written by `build/bench/bench_sim --md " << md << "` (bench/bench_sim.cpp). Every physics step of a "
+      << "trial is now read (sim::Sensor) and given to experiment::StepMonitor (peak force per paddle, slip, "
+      << "lost contact, platform contact, trunk displacement); before, only the control instants were read. "
+      << "Blocks of " << per_block << " plain `World::step()` calls alternate with blocks of `World::step(&reading)` "
+      << "+ `StepMonitor::update` on the same held world, " << blocks << " of each; the table gives medians of the "
+      << "block means. The issue's target: at most 2 % of the trial's physics.\n\n"
+      << "- commit " << kGitCommit << (kGitDirty ? " (dirty)" : "") << ", MuJoCo " << mj_versionString() << "\n"
+      << "- machine: " << std::thread::hardware_concurrency() << " hardware threads, "
+      << cpu_model() << "\n"
+      << "- load average at the end: " << first_line("/proc/loadavg") << " (the machine is shared)\n\n"
+      << t.str();
+  }
   for (Case& c : cases) mj_deleteData(c.bare);
   return 0;
 }

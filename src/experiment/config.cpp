@@ -365,6 +365,16 @@ void read_metrics(Reader r, MetricsConfig& m) {
   r.done();
 }
 
+void read_output(Reader r, OutputConfig& o, const SceneConfig& scene) {
+  r.read("trace_hz", o.trace_hz, Range::non_negative());
+  const double physics_hz = 1.0 / scene.timestep;
+  // A row per physics step at most: a faster trace would repeat rows.
+  if (o.trace_hz > physics_hz * (1.0 + 1e-9))
+    r.fail("trace_hz", "is above the physics rate (" + format_number(physics_hz) + " Hz, scene.timestep " +
+                           format_number(scene.timestep) + " s)");
+  r.done();
+}
+
 Config read_config(const YAML::Node& root, const std::string& name, bool check_movement = true);
 
 }  // namespace
@@ -424,6 +434,7 @@ Config read_config(const YAML::Node& root, const std::string& name, bool check_m
   read_sensing(top.map("sensing"), config.sensing, described.link_count(), 2 * described.paddle_count());
   read_protocol(top.map("protocol"), config.protocol, check_movement, described.link_count());
   read_metrics(top.map("metrics"), config.metrics);
+  read_output(top.map("output"), config.output, config.scene);
   top.raw("sweep");  // expanded by experiment/sweep, not part of one trial's config
   read_human(top.map("human"), config.human, config.scene);
   if (!config.human.is_paper_ragdoll() && described.generated.empty())

@@ -117,6 +117,14 @@ struct MetricsConfig {
 // noise, bias, latency and a force filter (sim/sensing_stage.hpp).
 using SensingConfig = sim::SensingParams;
 
+// What a trial writes besides steps.csv and summary.json.
+struct OutputConfig {
+  // Rows per second of trace.csv, the physics-rate record of the trial (one
+  // row every round(physics rate / trace_hz) steps); 0: no trace. At most
+  // the physics rate.
+  double trace_hz = 0.0;
+};
+
 struct Config {
   // Which limb the robot moves: "right_leg" (the paper) or "right_arm"
   // (sim/limb_description.hpp). It chooses the built-in scene, the
@@ -128,6 +136,7 @@ struct Config {
   SensingConfig sensing;
   ProtocolConfig protocol;
   MetricsConfig metrics;
+  OutputConfig output;
   LegConfig leg;
   std::vector<PaddleConfig> paddles = {{"thigh", 0.2, 1000.0, 600.0},
                                        {"shank", 0.198, 1000.0, 600.0}};

@@ -151,6 +151,8 @@ std::string dump(const Config& c, bool derived) {
   s << "metrics:\n"
     << "  max_slip: " << n(c.metrics.max_slip) << "\n"
     << "  lost_contact_time: " << n(c.metrics.lost_contact_time) << "\n";
+  // Written only when on: the configs (and hashes) from before it existed stay as they were.
+  if (c.output.trace_hz != OutputConfig{}.trace_hz) s << "output:\n  trace_hz: " << n(c.output.trace_hz) << "\n";
   const HumanConfig& h = c.human;
   s << "human:\n";
   if (!h.preset.empty()) s << "  preset: " << h.preset << "\n";

@@ -67,12 +67,28 @@ void compute_metrics(const Config& config, TrialResult& trial) {
     const long j = std::lround(time / period);
     return std::abs(time - static_cast<double>(j) * period) <= half_step ? j : -1;  // -1: off the instants
   };
+  // Slip, contact shift and force: over every physics step when the trial's
+  // monitor watched them (it saw every step the records saw, and those
+  // between); else over the records.
+  const bool monitored = trial.physics.monitored && trial.physics.max_slip.size() == n_paddles;
+  if (monitored) {
+    m.max_force = 0.0;
+    for (int i = 0; i < n_paddles; ++i) {
+      slip_max[i] = trial.physics.max_slip[i];
+      m.max_contact_shift_cm = max_or_nan(m.max_contact_shift_cm, 100.0 * trial.physics.max_contact_shift[i]);
+      m.max_force = std::max(m.max_force, trial.physics.max_force[i]);
+    }
+  } else {
+    m.max_force = 0.0;
+    for (const StepRecord& s : trial.steps)
+      for (int i = 0; i < n_paddles; ++i) {
+        slip_max[i] = max_or_nan(slip_max[i], s.slip[i]);
+        m.max_contact_shift_cm = max_or_nan(m.max_contact_shift_cm, 100.0 * s.contact_shift[i]);
+        m.max_force = std::max(m.max_force, s.force.segment<2>(2 * i).norm());
+      }
+  }
   for (std::size_t k = 0; k < trial.steps.size(); ++k) {
     const StepRecord& s = trial.steps[k];
-    for (int i = 0; i < n_paddles; ++i) {
-      slip_max[i] = max_or_nan(slip_max[i], s.slip[i]);
-      m.max_contact_shift_cm = max_or_nan(m.max_contact_shift_cm, 100.0 * s.contact_shift[i]);
-    }
     const int movement = s.phase == Phase::lift ? 0 : s.phase == Phase::lower ? 1 : -1;
     if (movement >= 0) {
       t[movement].push_back(s.time);

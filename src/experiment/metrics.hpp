@@ -11,6 +11,8 @@ namespace limbmpc::experiment {
 // NaN when y does not vary (a line fits trivially; nothing to judge).
 double linear_fit_r2(const std::vector<double>& t, const std::vector<double>& y);
 
+// Slip, contact shift and peak force come from trial.physics (every physics
+// step) when the trial's monitor filled it, from the records otherwise.
 // Fills every metric but those the runner knows first hand (reached_goal,
 // times, failure, platform contact, trunk, step counts), then decides success.
 // A failure the runner set stays; otherwise the first unmet criterion is

@@ -10,6 +10,7 @@
 #include "experiment/metrics.hpp"
 #include "experiment/path_planner.hpp"
 #include "experiment/placement.hpp"
+#include "experiment/step_monitor.hpp"
 #include "experiment/world_setup.hpp"
 #include "limb/equilibrium.hpp"
 #include "limb/limb_model.hpp"
@@ -59,7 +60,10 @@ class TrialRunner {
         sensed_on_(config.sensing.active()),
         model_(controller_limb(config)),
         limb_(*world_.scene().ids().limb),
-        no_contact_since_(limb_.paddle_count(), -1.0) {}
+        monitor_(limb_.paddle_count(), config.metrics.lost_contact_time) {
+    if (config.output.trace_hz > 0.0)
+      trace_every_ = std::max(1L, std::lround(1.0 / (config.output.trace_hz * world_.model()->opt.timestep)));
+  }
 
   TrialResult run() {
     TrialResult out;
@@ -125,6 +129,8 @@ class TrialRunner {
     }
     world_.measure(reading_);
     m.settle_error = (reading_.q - start).lpNorm<Eigen::Infinity>();
+    // From here every physics step is watched (a settling movement can lose contact too).
+    monitoring_ = true;
     if (m.settle_error > config_.protocol.trajectory.q_thresh_goal) {
       // The authors moved the leg to the start pose with the controller and
       // the true leg's parameters; so do we, from where it settled.
@@ -141,10 +147,18 @@ class TrialRunner {
     world_.reset_reference();
     time_zero_ = world_.time();
     started_ = true;
+    trace_origin_ = world_.steps_taken();
     next_mpc_ = time_zero_;
     // The trial proper starts afresh: nothing the settling did counts.
     streak_ = 0;
-    std::fill(no_contact_since_.begin(), no_contact_since_.end(), -1.0);
+    monitor_.reset();
+    if (trace_every_ > 0) {
+      // Room for the longest trial the caps allow, so that tracing does not allocate as it runs.
+      const double longest = 2.0 * config_.protocol.cap_factor * (std::max(m.allowed_time, period_) +
+                                                                  std::max(config_.protocol.hold_time, period_));
+      out.trace.reserve(static_cast<std::size_t>(longest / world_.model()->opt.timestep / trace_every_) + 16);
+    }
+    trace_ = trace_every_ > 0 ? &out.trace : nullptr;
 
     // The controller under test sees the sensing stage's output, the metrics
     // the true state; the stage starts here, its delay line full of now.
@@ -193,19 +207,48 @@ class TrialRunner {
   // sensing stage, every step's reading goes through it.
   void step(sim::Measurement* reading = nullptr) {
     const bool sense = sensed_on_ && started_;
-    if (sense && reading == nullptr) reading = &scratch_;
+    if ((sense || monitoring_) && reading == nullptr) reading = &scratch_;
     world_.step(reading);
     if (sense) sensing_.push(*reading);
+    if (monitoring_) {
+      monitor_.update(*reading, world_.time());
+      if (trace_ != nullptr && started_ && (world_.steps_taken() - trace_origin_ - 1) % trace_every_ == 0) trace(*reading);
+    }
     if (hooks_.observer != nullptr) hooks_.observer->on_step(world_, phase_, started_ ? time_zero_ : -1.0);
   }
   // The reading is taken at the start of the last step.
   double reading_time() const { return on_grid(world_.time() - world_.model()->opt.timestep - time_zero_); }
 
+  // One trace.csv row: the true reading of the step just taken.
+  void trace(const sim::Measurement& r) {
+    TraceRow row;
+    row.time = reading_time();
+    row.phase = phase_;
+    row.q = r.q;
+    const int n = n_paddles();
+    row.force.resize(2 * n);
+    row.slip.resize(n);
+    row.contacts.resize(n);
+    for (int i = 0; i < n; ++i) {
+      row.force.segment<2>(2 * i) = r.paddles[i].force;
+      row.slip[i] = r.paddles[i].slip;
+      row.contacts[i] = r.paddles[i].contacts;
+    }
+    row.platform = r.leg_touches_platform;
+    row.trunk_displacement = r.trunk_displacement;
+    if (sensed_on_) row.sensed_q = sensing_.output().q;
+    trace_->push_back(row);
+  }
+
   // Steps physics up to the next MPC instant and reads the state there.
-  // Returns false (with a failure) if the simulation became unstable.
+  // Returns false (with a failure) if the simulation became unstable or a
+  // paddle was without contact for too long (judged every physics step).
   bool advance(TrialResult& out) {
     const double dt = world_.model()->opt.timestep;
-    while (world_.time() + 0.5 * dt < next_mpc_) step();
+    while (world_.time() + 0.5 * dt < next_mpc_) {
+      step();
+      if (monitor_.lost_contact() >= 0 && !world_.faulted()) return lost_contact(out);
+    }
     step(&reading_);
     next_mpc_ += period_;
     if (world_.faulted()) {
@@ -216,17 +259,12 @@ class TrialRunner {
       out.metrics.failure = "simulation unstable (a non-finite reading)";
       return false;
     }
-    for (int i = 0; i < limb_.paddle_count(); ++i) {
-      if (reading_.paddles[i].contacts > 0) no_contact_since_[i] = -1.0;
-      else if (no_contact_since_[i] < 0.0) no_contact_since_[i] = world_.time();
-      if (no_contact_since_[i] >= 0.0 && world_.time() - no_contact_since_[i] > config_.metrics.lost_contact_time) {
-        out.metrics.failure = "lost contact (" + out.paddle_names[i] + " paddle)";
-        return false;
-      }
-    }
-    out.metrics.platform_contact |= reading_.leg_touches_platform;
-    out.metrics.max_trunk_displacement = std::max(out.metrics.max_trunk_displacement, reading_.trunk_displacement);
+    if (monitor_.lost_contact() >= 0) return lost_contact(out);
     return true;
+  }
+  bool lost_contact(TrialResult& out) {
+    out.metrics.failure = "lost contact (" + out.paddle_names[monitor_.lost_contact()] + " paddle)";
+    return false;
   }
 
   // One control step toward `target`; records it. Returns false on a failure.
@@ -279,7 +317,6 @@ class TrialRunner {
       r.tangential_force[i] = tangents.segment<2>(2 * i).dot(reading_.paddles[i].force);
       r.slip[i] = reading_.paddles[i].slip;
       r.contact_shift[i] = reading_.paddles[i].contact_shift;
-      m.max_force = std::max(m.max_force, reading_.paddles[i].force.norm());
     }
     r.q_predicted = step_.q_predicted;
     r.f_predicted = step_.f_predicted;
@@ -311,7 +348,7 @@ class TrialRunner {
       if (follower.at_goal(reading_.q)) return true;
       if (world_.time() - begin > cap) {
         out.metrics.failure = std::string("timeout in ") + to_string(phase) +
-                              (out.metrics.platform_contact ? " (the " + limb_.noun + " touched the platform)" : "");
+                              (monitor_.platform_contact() ? " (the " + limb_.noun + " touched the platform)" : "");
         return false;
       }
       const limb::JointVector& target = follower.update(reading_.q);
@@ -348,6 +385,23 @@ class TrialRunner {
   int n_paddles() const { return limb_.paddle_count(); }
 
   TrialResult& finish(TrialResult& out) {
+    // The peaks of every physics step of the trial proper (none before it started).
+    if (started_) {
+      PhysicsPeaks& p = out.physics;
+      const int n = n_paddles();
+      p.monitored = true;
+      p.steps = monitor_.steps();
+      p.max_force.resize(n);
+      p.max_slip.resize(n);
+      p.max_contact_shift.resize(n);
+      for (int i = 0; i < n; ++i) {
+        p.max_force[i] = monitor_.max_force(i);
+        p.max_slip[i] = monitor_.max_slip(i);
+        p.max_contact_shift[i] = monitor_.max_contact_shift(i);
+      }
+      out.metrics.platform_contact = monitor_.platform_contact();
+      out.metrics.max_trunk_displacement = monitor_.max_trunk_displacement();
+    }
     compute_metrics(config_, out);
     out.metrics.simulated_time = elapsed();
     out.timing.physics_seconds = world_.physics_seconds();
@@ -370,7 +424,11 @@ class TrialRunner {
   bool sensed_on_ = false;
   limb::LimbModel model_;  // the controller's model (for the recorded normal forces)
   const sim::LimbDescription& limb_;
-  std::vector<double> no_contact_since_;  // per paddle: when it lost contact (-1: it has contact)
+  StepMonitor monitor_;     // every physics step's metrics
+  bool monitoring_ = false;  // from the first movement on
+  long trace_every_ = 0;     // physics steps per trace.csv row; 0: no trace
+  long trace_origin_ = 0;
+  std::vector<TraceRow>* trace_ = nullptr;
   std::vector<limb::JointVector> corners_;  // the path's corners, start to goal
 };
 

@@ -67,7 +67,9 @@ struct TrialMetrics {
   double max_contact_shift_cm = 0.0;  // largest centre-of-pressure shift (not used for success)
   limb::JointVector r2[2];      // [lift, lower], one R^2 per link
   double mean_r2 = 0.0;
-  double max_force = 0.0;       // N, largest paddle force at an MPC step
+  // Over every physics step of the trial proper (experiment/step_monitor.hpp),
+  // as are the slips and contact shifts above.
+  double max_force = 0.0;       // N, largest |force| of any paddle
   bool platform_contact = false;
   double max_trunk_displacement = 0.0;  // m
   int mpc_steps = 0, soft_steps = 0, failed_steps = 0;
@@ -89,12 +91,40 @@ struct TrialTiming {
   long physics_steps = 0;
 };
 
+// The per-paddle peaks of every physics step of the trial proper, from the
+// trial's step monitor (experiment/step_monitor.hpp). Not monitored (a
+// trial that ended before it started, synthetic records in tests): the
+// metrics fall back on the recorded control steps.
+struct PhysicsPeaks {
+  bool monitored = false;
+  long steps = 0;                           // physics steps watched
+  limb::ContactScalars max_force;           // N, largest |f| per paddle
+  limb::ContactScalars max_slip;            // m per paddle
+  limb::ContactScalars max_contact_shift;   // m per paddle
+};
+
+// One physics step of trace.csv (output.trace_hz): the true state, and
+// what the controller was given when a sensing stage runs.
+struct TraceRow {
+  double time = 0.0;  // s since the trial started; the reading's instant
+  Phase phase = Phase::lift;
+  limb::JointVector q;
+  limb::ContactVector force;      // x, z per paddle, N on the limb
+  limb::ContactScalars slip;      // m
+  limb::ContactScalars contacts;  // MuJoCo contacts per paddle
+  bool platform = false;
+  double trunk_displacement = 0.0;  // m
+  limb::JointVector sensed_q;       // empty without a sensing stage
+};
+
 struct TrialResult {
   std::vector<std::string> link_names = {"thigh", "shank"};     // the limb's (columns, keys)
   std::vector<std::string> paddle_names = {"thigh", "shank"};   // per paddle (sim::LimbDescription::paddle_label)
   std::vector<std::string> diagnostic_names;  // the controller's steps.csv columns
   bool sensed = false;                         // a sensing stage ran: steps.csv has its columns
   std::vector<StepRecord> steps;
+  PhysicsPeaks physics;
+  std::vector<TraceRow> trace;  // empty unless output.trace_hz > 0
   TrialMetrics metrics;
   TrialTiming timing;
 };

@@ -85,6 +85,34 @@ std::string steps_csv_text(const TrialResult& trial) {
   return s.str();
 }
 
+std::string trace_csv_text(const TrialResult& trial) {
+  std::ostringstream s;
+  const auto names = [](const std::vector<std::string>& of, const std::string& prefix) {
+    std::string out;
+    for (const auto& n : of) out += "," + prefix + n;
+    return out;
+  };
+  std::string axes;
+  for (const auto& n : trial.paddle_names) axes += ",f_" + n + "_x,f_" + n + "_z";
+  const bool sensed = !trial.trace.empty() && trial.trace.front().sensed_q.size() > 0;
+  s << "time,phase" << names(trial.link_names, "q_") << axes << names(trial.paddle_names, "slip_")
+    << names(trial.paddle_names, "contacts_") << ",platform,trunk_displacement";
+  if (sensed) s << names(trial.link_names, "sensed_q_");
+  s << '\n';
+  for (const TraceRow& r : trial.trace) {
+    s << format_number(r.time) << ',' << to_string(r.phase);
+    put_all(s, r.q);
+    put_all(s, r.force);
+    put_all(s, r.slip);
+    for (Eigen::Index i = 0; i < r.contacts.size(); ++i) s << ',' << static_cast<int>(r.contacts[i]);
+    s << ',' << (r.platform ? 1 : 0);
+    put(s, r.trunk_displacement);
+    if (sensed) put_all(s, r.sensed_q);
+    s << '\n';
+  }
+  return s.str();
+}
+
 void write_steps_csv(const std::filesystem::path& path, const TrialResult& trial) {
   write_file_atomically(path, steps_csv_text(trial));
 }
@@ -133,6 +161,10 @@ Json summary_json(const TrialResult& trial, const TrialMeta& meta) {
           json_number(static_cast<Eigen::Index>(k) < m.r2[a].size() ? m.r2[a][static_cast<Eigen::Index>(k)] : 0.0);
   j["mean_r2"] = json_number(m.mean_r2);
   j["max_force"] = json_number(m.max_force);
+  // Per paddle, over every physics step (absent for a trial that never started).
+  if (trial.physics.monitored)
+    for (std::size_t i = 0; i < trial.paddle_names.size() && static_cast<Eigen::Index>(i) < trial.physics.max_force.size(); ++i)
+      j["max_force_" + trial.paddle_names[i]] = json_number(trial.physics.max_force[static_cast<Eigen::Index>(i)]);
   j["platform_contact"] = m.platform_contact;
   j["max_trunk_displacement"] = json_number(m.max_trunk_displacement);
   j["mpc_steps"] = m.mpc_steps;
@@ -163,6 +195,7 @@ void write_trial(const std::filesystem::path& dir, const TrialResult& trial, con
   std::filesystem::create_directories(dir);
   write_steps_csv(dir / "steps.csv", trial);
   write_timing_csv(dir / "timing.csv", trial);
+  if (!trial.trace.empty()) write_file_atomically(dir / "trace.csv", trace_csv_text(trial));
   write_summary_json(dir / "summary.json", trial, meta);  // last: its presence means complete
   sync_directory(dir);
 }

@@ -25,6 +25,9 @@ Json summary_json(const TrialResult& trial, const TrialMeta& meta);
 
 // steps.csv's exact bytes (a replay compares them with the stored file).
 std::string steps_csv_text(const TrialResult& trial);
+// trace.csv's bytes: one row per trace sample (output.trace_hz), the true
+// state at the physics rate; written by write_trial when there is a trace.
+std::string trace_csv_text(const TrialResult& trial);
 void write_steps_csv(const std::filesystem::path& path, const TrialResult& trial);
 void write_summary_json(const std::filesystem::path& path, const TrialResult& trial, const TrialMeta& meta);
 void write_timing_csv(const std::filesystem::path& path, const TrialResult& trial);

@@ -174,3 +174,33 @@ TEST(NoAllocation, TheOneKilohertzLoopOfTheArm) {
 
 }  // namespace
 }  // namespace limbmpc
+
+#include "experiment/step_monitor.hpp"
+
+namespace limbmpc {
+namespace {
+
+// The trial's 1 kHz metrics (issue 22): a reading and a monitor update on
+// every physics step, for the leg and the three-paddle leg.
+TEST(NoAllocation, TheStepMonitorInTheOneKilohertzLoop) {
+  for (const char* text : {"", "limb: right_leg_heel\n"}) {
+    const experiment::Config config = experiment::parse_config(text, "alloc.yaml");
+    const sim::Scene scene = experiment::load_scene(config);
+    sim::World world(scene, experiment::world_config(config));
+    world.set_limb_pose(limb::joint_vector(config.protocol.start));
+    experiment::place_paddles(world);
+    experiment::StepMonitor monitor(scene.ids().paddle_count(), 1.0);
+    sim::Measurement reading;
+    world.step(&reading);
+    testing::CountAllocations counter;
+    for (int k = 0; k < 2000; ++k) {
+      world.step(&reading);
+      monitor.update(reading, world.time());
+    }
+    EXPECT_EQ(counter.count(), 0) << text;
+    EXPECT_GT(monitor.max_force(), 0.0) << text;
+  }
+}
+
+}  // namespace
+}  // namespace limbmpc
