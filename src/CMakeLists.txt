@@ -34,7 +34,7 @@ limbmpc_library(limbmpc_mpc
   DEPS limbmpc_limb limbmpc_qp limbmpc_common)
 
 limbmpc_library(limbmpc_sim
-  SOURCES sim/mujoco_errors.cpp sim/scene.cpp sim/impedance.cpp sim/sensing.cpp sim/sensing_stage.cpp sim/world.cpp
+  SOURCES sim/mujoco_errors.cpp sim/scene.cpp sim/impedance.cpp sim/sensing.cpp sim/sensing_stage.cpp sim/angle_filter.cpp sim/world.cpp
           sim/clearance.cpp sim/human_scene.cpp sim/passive_joints.cpp sim/limb_description.cpp
   DEPS limbmpc_limb limbmpc_common mujoco::mujoco)
 target_compile_definitions(limbmpc_sim PRIVATE LIMBMPC_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")

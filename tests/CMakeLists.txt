@@ -63,7 +63,7 @@ limbmpc_test(test_limb
   DEPS limbmpc_limb)
 
 limbmpc_test(test_sim
-  SOURCES sim/test_world.cpp sim/test_scene.cpp sim/test_sensing_stage.cpp sim/test_human_scene.cpp sim/test_arm_scene.cpp
+  SOURCES sim/test_world.cpp sim/test_scene.cpp sim/test_sensing_stage.cpp sim/test_angle_filter.cpp sim/test_human_scene.cpp sim/test_arm_scene.cpp
   DEPS limbmpc_experiment)
 
 limbmpc_test(test_mpc
@@ -72,7 +72,7 @@ limbmpc_test(test_mpc
 
 limbmpc_test(test_trial
   SOURCES experiment/test_trial.cpp experiment/test_path_planner.cpp experiment/follow_contacts_controller.cpp
-          experiment/test_arm_trial.cpp experiment/test_limb_file.cpp experiment/test_step_metrics.cpp
+          experiment/test_arm_trial.cpp experiment/test_limb_file.cpp experiment/test_step_metrics.cpp experiment/test_sensed_protocol.cpp
   DEPS limbmpc_experiment)
 add_dependencies(test_trial limbmpc)
 

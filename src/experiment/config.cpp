@@ -353,6 +353,11 @@ void read_sensing(Reader r, SensingConfig& s, int joints, int force_components) 
   read_bias("force_bias", force_components, 1000.0, s.force_bias);
   r.read("latency", s.latency, Range{0.0, 10.0});
   r.read("force_filter_hz", s.force_filter_hz, Range::non_negative());
+  std::string filter = sim::to_string(s.angle_filter);
+  r.read_choice("angle_filter", filter, {"none", "lowpass", "kalman"});
+  sim::parse_angle_filter(filter, s.angle_filter);
+  r.read("angle_filter_hz", s.angle_filter_hz, Range{1e-3, 1e4});
+  r.read("kalman_process_noise", s.kalman_process_noise, Range{1e-9, 100.0});
   int seed = static_cast<int>(s.seed);
   r.read("seed", seed, 0, std::numeric_limits<int>::max());
   s.seed = static_cast<std::uint64_t>(seed);

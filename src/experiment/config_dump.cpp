@@ -134,6 +134,12 @@ std::string dump(const Config& c, bool derived) {
     << "  latency: " << n(sn.latency) << "\n"
     << "  force_filter_hz: " << n(sn.force_filter_hz) << "\n"
     << "  seed: " << sn.seed << "\n";
+  // The angle filter's keys only when it is on: the configs (and hashes)
+  // from before it existed stay as they were.
+  if (sn.angle_filter != sim::AngleFilterKind::none)
+    s << "  angle_filter: " << sim::to_string(sn.angle_filter) << "\n"
+      << "  angle_filter_hz: " << n(sn.angle_filter_hz) << "\n"
+      << "  kalman_process_noise: " << n(sn.kalman_process_noise) << "\n";
   const ProtocolConfig& p = c.protocol;
   s << "protocol:\n"
     << "  start: " << numbers(p.start) << "\n"

@@ -273,9 +273,9 @@ class TrialRunner {
     // What the controller is given: the sensing stage's output in the trial
     // proper, if there is one; the true reading otherwise.
     const bool sensed = sensed_on_ && record;
-    state_.q = sensed ? sensing_.output().q : reading_.q;
+    state_.q = sensed ? sensing_.estimate().q : reading_.q;
     if (sensed) {
-      state_.force = sensing_.output().force;
+      state_.force = sensing_.estimate().force;
     } else {
       state_.force.resize(2 * n_paddles());
       for (int i = 0; i < n_paddles(); ++i) state_.force.segment<2>(2 * i) = reading_.paddles[i].force;
@@ -283,6 +283,9 @@ class TrialRunner {
     const auto t0 = std::chrono::steady_clock::now();
     controller.step(mpc::ControlInstant{reading_time(), period_}, state_, target - state_.q, step_);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // The Kalman filter's process input: the motion the controller's model
+    // predicts for this period (none from a controller without predictions).
+    if (sensed) sensing_.set_commanded_rate((step_.q_predicted - state_.q) / period_);
     for (int i = 0; i < n_paddles(); ++i)
       world_.controller().set_equilibrium(i, world_.controller().equilibrium(i) + step_.dx_eq.segment<2>(2 * i));
     TrialMetrics& m = out.metrics;
@@ -345,13 +348,14 @@ class TrialRunner {
     if (!record) next_mpc_ = world_.time();
     for (;;) {
       if (!advance(out)) return false;
-      if (follower.at_goal(reading_.q)) return true;
+      // Arrival and the next waypoint are the robot's decisions: on what it senses.
+      if (follower.at_goal(decision_q())) return true;
       if (world_.time() - begin > cap) {
         out.metrics.failure = std::string("timeout in ") + to_string(phase) +
                               (monitor_.platform_contact() ? " (the " + limb_.noun + " touched the platform)" : "");
         return false;
       }
-      const limb::JointVector& target = follower.update(reading_.q);
+      const limb::JointVector& target = follower.update(decision_q());
       if (!control(controller, phase, follower.active_index(), target, out, record)) return false;
     }
   }
@@ -366,10 +370,16 @@ class TrialRunner {
     phase_ = phase;
     held = false;
     deviation = 0.0;
+    double& sensed_deviation = phase == Phase::hold_goal ? out.metrics.hold_goal_sensed_deviation
+                                                          : out.metrics.hold_start_sensed_deviation;
+    sensed_deviation = 0.0;
     for (;;) {
       if (!advance(out)) return false;
-      const double off = (reading_.q - target).lpNorm<Eigen::Infinity>();
-      deviation = std::max(deviation, off);
+      // Whether the limb is held is decided on what the robot senses; the
+      // deviation recorded is the true one (and the sensed one beside it).
+      const double off = (decision_q() - target).lpNorm<Eigen::Infinity>();
+      deviation = std::max(deviation, (reading_.q - target).lpNorm<Eigen::Infinity>());
+      sensed_deviation = std::max(sensed_deviation, off);
       const bool inside = off <= config_.protocol.trajectory.q_thresh_goal;
       if (!inside) inside_since = -1.0;
       else if (inside_since < 0.0) inside_since = world_.time();
@@ -383,6 +393,11 @@ class TrialRunner {
   }
 
   int n_paddles() const { return limb_.paddle_count(); }
+  // The angles the protocol decides on: what the controller is given in the
+  // trial proper (the sensing stage's estimate), the truth otherwise.
+  const limb::JointVector& decision_q() const {
+    return sensed_on_ && started_ ? sensing_.estimate().q : reading_.q;
+  }
 
   TrialResult& finish(TrialResult& out) {
     // The peaks of every physics step of the trial proper (none before it started).

@@ -54,6 +54,9 @@ struct TrialMetrics {
   // goes on. Deviation: the largest |q - target| (inf-norm) during the hold.
   bool held_goal = false, held_start = false;
   double hold_goal_deviation = NAN, hold_start_deviation = NAN;  // rad
+  // The same on the angles the hold was decided on (the sensing stage's
+  // estimate; the true angles without a sensing stage).
+  double hold_goal_sensed_deviation = NAN, hold_start_sensed_deviation = NAN;  // rad
   // Whether the leg can reach the goal at all: its pose clear of the
   // platform and a path to it (experiment/path_planner.hpp), checked before
   // the trial with the world's leg shapes. Unreachable goals count apart.

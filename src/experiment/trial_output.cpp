@@ -152,6 +152,11 @@ Json summary_json(const TrialResult& trial, const TrialMeta& meta) {
   j["hold_goal_deviation"] = json_number(m.hold_goal_deviation);
   j["held_start"] = m.held_start;
   j["hold_start_deviation"] = json_number(m.hold_start_deviation);
+  // With a sensing stage the holds were decided on its estimate: its deviations too.
+  if (trial.sensed) {
+    j["hold_goal_sensed_deviation"] = json_number(m.hold_goal_sensed_deviation);
+    j["hold_start_sensed_deviation"] = json_number(m.hold_start_sensed_deviation);
+  }
   j["mean_slip_cm"] = json_number(m.mean_slip_cm);
   j["max_slip_cm"] = json_number(m.max_slip_cm);
   j["max_contact_shift_cm"] = json_number(m.max_contact_shift_cm);

@@ -7,11 +7,26 @@ namespace limbmpc::sim {
 
 bool SensingParams::active() const {
   return angle_noise > 0.0 || force_noise > 0.0 || latency > 0.0 || force_filter_hz > 0.0 ||
-         (angle_bias.size() > 0 && angle_bias.cwiseAbs().maxCoeff() > 0.0) ||
+         angle_filter != AngleFilterKind::none || (angle_bias.size() > 0 && angle_bias.cwiseAbs().maxCoeff() > 0.0) ||
          (force_bias.size() > 0 && force_bias.cwiseAbs().maxCoeff() > 0.0);
 }
 
-SensingStage::SensingStage(const SensingParams& params, double timestep) : params_(params), rng_(params.seed) {
+namespace {
+AngleFilterParams filter_params(const SensingParams& p) {
+  AngleFilterParams f;
+  f.kind = p.angle_filter;
+  f.cutoff_hz = p.angle_filter_hz;
+  f.process_noise = p.kalman_process_noise;
+  f.measurement_noise = p.angle_noise;
+  return f;
+}
+}  // namespace
+
+SensingStage::SensingStage(const SensingParams& params, double timestep)
+    : params_(params),
+      rng_(params.seed),
+      filter_(filter_params(params), timestep),
+      filtering_(params.angle_filter != AngleFilterKind::none) {
   if (!(timestep > 0.0)) throw std::invalid_argument("sensing: the timestep must be > 0");
   const long delay = std::lround(params.latency / timestep);
   line_.resize(static_cast<std::size_t>(delay) + 1);
@@ -63,11 +78,20 @@ void SensingStage::reset(const Measurement& now) {
   for (std::size_t i = 0; i < now.paddles.size(); ++i) filtered_.segment<2>(2 * i) = now.paddles[i].force;
   for (SensedSample& s : line_) s = sample(now);
   head_ = line_.size() - 1;
+  if (filtering_) {
+    filter_.reset(output().q);
+    estimate_ = output();
+  }
 }
 
 void SensingStage::push(const Measurement& now) {
   head_ = (head_ + 1) % line_.size();
   line_[head_] = sample(now);
+  if (filtering_) {
+    filter_.update(output().q);
+    estimate_.q = filter_.estimate();
+    estimate_.force = output().force;
+  }
 }
 
 }  // namespace limbmpc::sim

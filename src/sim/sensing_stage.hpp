@@ -16,6 +16,7 @@
 #include <random>
 #include <vector>
 
+#include "sim/angle_filter.hpp"
 #include "sim/sensing.hpp"
 
 namespace limbmpc::sim {
@@ -28,6 +29,12 @@ struct SensingParams {
   double latency = 0.0;             // s, rounded to whole physics steps
   double force_filter_hz = 0.0;     // cut-off of the force low-pass filter; 0: none
   std::uint64_t seed = 1;
+  // The joint-angle estimator after the delay line (sim/angle_filter.hpp):
+  // none, lowpass (cut-off angle_filter_hz) or kalman (process noise
+  // kalman_process_noise, measurement noise angle_noise).
+  AngleFilterKind angle_filter = AngleFilterKind::none;
+  double angle_filter_hz = 2.0;        // Hz
+  double kalman_process_noise = 0.005; // rad/sqrt(s)
 
   // False for the perfect sensing of the paper: the stage is then skipped
   // entirely, and a trial is bit for bit what it is without it.
@@ -48,8 +55,14 @@ class SensingStage {
   void reset(const Measurement& now);
   // One physics step's true reading in.
   void push(const Measurement& now);
-  // The sample the controller reads now (latency_steps() old).
+  // The sample read now (latency_steps() old), before the angle filter.
   const SensedSample& output() const { return line_[(head_ + 1) % line_.size()]; }
+  // What the controller and the protocol's decisions are given: output()
+  // with its angles through the angle filter (output() itself without one).
+  const SensedSample& estimate() const { return filtering_ ? estimate_ : output(); }
+  // The joint rates the controller commanded until its next step (rad/s):
+  // the Kalman filter's process input.
+  void set_commanded_rate(const limb::JointVector& rate) { filter_.set_rate(rate); }
   int latency_steps() const { return static_cast<int>(line_.size()) - 1; }
 
  private:
@@ -64,6 +77,9 @@ class SensingStage {
   limb::ContactVector filtered_;
   std::vector<SensedSample> line_;  // ring buffer; head_ is the newest
   std::size_t head_ = 0;
+  AngleFilter filter_;
+  bool filtering_ = false;
+  SensedSample estimate_;
 };
 
 }  // namespace limbmpc::sim
