@@ -37,6 +37,8 @@
 #include "common/version.hpp"
 #include "experiment/placement.hpp"
 #include "experiment/step_monitor.hpp"
+#include "experiment/tissue.hpp"
+#include "sim/tissue_scene.hpp"
 #include "sim/sensing.hpp"
 #include "sim/world.hpp"
 
@@ -192,10 +194,23 @@ int main(int argc, char** argv) {
   }
   mjcb_time = now_us;
   const sim::Scene old_scene = sim::Scene::load(baseline), new_scene = sim::Scene::load(current);
+  // The current scene with relaxed tissue under both paddles (human.tissue: relaxed).
+  std::string text;
+  {
+    std::ifstream in(current);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    text = bytes.str();
+  }
+  const sim::Scene tissue_scene = sim::Scene::from_text(
+      sim::with_tissue(text, sim::right_leg(),
+                       experiment::tissue_springs(experiment::TissueState::relaxed, 1.0, {"thigh", "shank"}), current),
+      "current with relaxed tissue");
   const Pose poses[] = {{"start", 0.2, -0.1}, {"goal1", 0.628, 0.385}};
   std::vector<Case> cases;
   for (const Pose& p : poses)
-    for (const auto& [label, scene] : {std::pair{"17715cc", &old_scene}, std::pair{"current", &new_scene}}) {
+    for (const auto& [label, scene] : {std::pair{"17715cc", &old_scene}, std::pair{"current", &new_scene},
+                                       std::pair{"tissue", &tissue_scene}}) {
       Case c;
       c.label = label;
       c.scene = scene;
@@ -228,8 +243,11 @@ int main(int argc, char** argv) {
                 c.noslip_us / std::max(1, c.noslip_samples), c.sensing_us);
   }
   std::printf("\n");
-  for (std::size_t i = 0; i + 1 < cases.size(); i += 2) {
-    const Case &old_case = cases[i], &new_case = cases[i + 1];
+  for (std::size_t i = 0; i + 2 < cases.size(); i += 3) {
+    const Case &old_case = cases[i], &new_case = cases[i + 1], &soft = cases[i + 2];
+    std::printf("%s pose: tissue costs %.2f us per step (closed loop %.2f -> %.2f us, %+.1f %%)\n", soft.pose.name,
+                median(soft.closed_us) - median(new_case.closed_us), median(new_case.closed_us),
+                median(soft.closed_us), 100.0 * (median(soft.closed_us) / median(new_case.closed_us) - 1.0));
     std::printf("%s pose: bare step %.2fx faster (%.2f -> %.2f us), closed loop %.2fx\n", old_case.pose.name,
                 median(old_case.bare_us) / median(new_case.bare_us), median(old_case.bare_us),
                 median(new_case.bare_us), median(old_case.closed_us) / median(new_case.closed_us));
@@ -263,6 +281,16 @@ int main(int argc, char** argv) {
       << cpu_model() << "\n"
       << "- load average at the end: " << first_line("/proc/loadavg") << " (the machine is shared)\n\n"
       << t.str();
+    f << "\nTissue (human.tissue: relaxed, a sprung face under each paddle): the closed-loop step of the current "
+         "scene with and without it, medians of the same alternating blocks.\n\n"
+      << "| pose | without (us) | with tissue (us) | cost (us) | cost (%) |\n|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i + 2 < cases.size(); i += 3) {
+      const double without = median(cases[i + 1].closed_us), with = median(cases[i + 2].closed_us);
+      char row[160];
+      std::snprintf(row, sizeof row, "| %s | %.2f | %.2f | %.2f | %+.1f |\n", cases[i].pose.name, without, with,
+                    with - without, 100.0 * (with / without - 1.0));
+      f << row;
+    }
   }
   for (Case& c : cases) mj_deleteData(c.bare);
   return 0;

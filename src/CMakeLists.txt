@@ -35,7 +35,7 @@ limbmpc_library(limbmpc_mpc
 
 limbmpc_library(limbmpc_sim
   SOURCES sim/mujoco_errors.cpp sim/scene.cpp sim/impedance.cpp sim/sensing.cpp sim/sensing_stage.cpp sim/angle_filter.cpp sim/world.cpp
-          sim/clearance.cpp sim/human_scene.cpp sim/passive_joints.cpp sim/limb_description.cpp
+          sim/clearance.cpp sim/human_scene.cpp sim/passive_joints.cpp sim/limb_description.cpp sim/tissue_scene.cpp
   DEPS limbmpc_limb limbmpc_common mujoco::mujoco)
 target_compile_definitions(limbmpc_sim PRIVATE LIMBMPC_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 # Sources whose file-local helpers share a name with another source's in the
@@ -57,7 +57,7 @@ limbmpc_library(limbmpc_experiment
           experiment/world_setup.cpp experiment/placement.cpp experiment/hold.cpp experiment/path_planner.cpp
           experiment/trial.cpp experiment/step_monitor.cpp experiment/metrics.cpp experiment/trial_output.cpp experiment/sweep.cpp
           experiment/manifest.cpp experiment/run_folder.cpp experiment/progress.cpp experiment/runner.cpp
-          experiment/report.cpp experiment/replay.cpp
+          experiment/report.cpp experiment/replay.cpp experiment/tissue.cpp
   DEPS limbmpc_limb limbmpc_common limbmpc_sim limbmpc_mpc)
 
 # QP files (YAML and JSON), a library of its own so that tests and fuzzers can call it.

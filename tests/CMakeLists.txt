@@ -72,7 +72,7 @@ limbmpc_test(test_mpc
 
 limbmpc_test(test_trial
   SOURCES experiment/test_trial.cpp experiment/test_path_planner.cpp experiment/follow_contacts_controller.cpp
-          experiment/test_arm_trial.cpp experiment/test_limb_file.cpp experiment/test_step_metrics.cpp experiment/test_sensed_protocol.cpp
+          experiment/test_arm_trial.cpp experiment/test_limb_file.cpp experiment/test_step_metrics.cpp experiment/test_sensed_protocol.cpp experiment/test_tissue.cpp
   DEPS limbmpc_experiment)
 add_dependencies(test_trial limbmpc)
 

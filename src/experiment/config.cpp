@@ -159,6 +159,7 @@ void read_model(Reader r, ModelConfig& model, const HumanConfig& human, const Le
   model.passive_scale = human.passive_scale;
   model.passive_scale_given = r.has("passive_scale");
   r.read("passive_scale", model.passive_scale, Range{0.0, 10.0});
+  r.read("tissue", model.tissue);
   // The controller's leg is the world's scaled, and must be a leg too:
   // mass_scale 1e308 passed the range check and overflowed to an infinite mass.
   for (const auto& link : leg.links) {
@@ -193,6 +194,11 @@ void read_human(Reader r, HumanConfig& human, const SceneConfig& scene) {
   r.read_choice("passive_moments", passive, kPassiveNames);
   human.passive_moments = *limb::parse_passive_model(passive);
   r.read("passive_scale", human.passive_scale, Range{0.0, 10.0});
+  std::string tissue = to_string(human.tissue);
+  r.read_choice("tissue", tissue, {"none", "relaxed", "tensed"});
+  parse_tissue(tissue, human.tissue);
+  // A stiffness scale: finite and > 0 (a negative or infinite stiffness is no tissue).
+  r.read("tissue_scale", human.tissue_scale, Range{1e-3, 1e3});
   r.done();
   const bool given = !sex.empty() || stature > 0.0 || mass > 0.0;
   if (given && named && human.is_paper_ragdoll())
@@ -460,6 +466,15 @@ Config read_config(const YAML::Node& root, const std::string& name, bool check_m
   check_paddle_stability(root, name, config);
   read_model(top.map("model"), config.model, config.human, config.leg);
   top.done();
+  // Tissue has figures for the links the publications measured.
+  if (config.human.tissue != TissueState::none)
+    for (const auto& p : config.paddles)
+      if (relaxed_tissue_stiffness(p.link) < 0.0)
+        Reader(root["human"], name, "human")
+            .fail("tissue", "no tissue stiffness is known for the " + p.link +
+                                " (figures exist for the thigh, shank, upper arm and forearm)");
+  if (config.model.tissue && config.human.tissue == TissueState::none)
+    Reader(root["model"], name, "model").fail("tissue", "the person has no tissue (human.tissue: none)");
   // The passive models are of the leg's hip, knee and ankle: a limb that is
   // not that two-link leg (the arm, a three-link leg) has none.
   if (!described.leg_passive)
@@ -481,7 +496,13 @@ Config read_config(const YAML::Node& root, const std::string& name, bool check_m
 }
 
 limb::LimbParams limb_from(const Config& config, double mass_scale, double length_scale,
-                           limb::GravityForm form, limb::PassiveModelKind passive, double passive_scale) {
+                           limb::GravityForm form, limb::PassiveModelKind passive, double passive_scale,
+                           bool knows_tissue) {
+  std::vector<std::string> paddle_links;
+  for (const auto& paddle : config.paddles) paddle_links.push_back(paddle.link);
+  const std::vector<sim::TissueSpring> tissue =
+      knows_tissue ? tissue_springs(config.human.tissue, config.human.tissue_scale, paddle_links)
+                   : std::vector<sim::TissueSpring>{};
   limb::LimbParams p;
   p.gravity = config.leg.gravity;
   p.gravity_form = form;
@@ -502,7 +523,11 @@ limb::LimbParams limb_from(const Config& config, double mass_scale, double lengt
     // same distance along its link in the model whatever the length scale,
     // clamped to the model link's length.
     c.distance = std::min(paddle.distance, p.links[c.link].contact_reach());
-    c.stiffness = limb::Mat2::Identity() * paddle.stiffness;
+    // A model that knows the tissue: the paddle in series with it (isotropic,
+    // docs/tissue-and-sensing.md).
+    const std::size_t index = p.contacts.size();
+    c.stiffness = limb::Mat2::Identity() *
+                  (index < tissue.size() ? series_stiffness(paddle.stiffness, tissue[index].stiffness) : paddle.stiffness);
     c.radius = paddle.radius;
     p.contacts.push_back(c);
   }
@@ -772,12 +797,12 @@ std::vector<std::string> paddle_names(const Config& config) {
 
 limb::LimbParams world_limb(const Config& config) {
   return limb_from(config, 1.0, 1.0, limb::GravityForm::energy_gradient, config.human.passive_moments,
-                   config.human.passive_scale);
+                   config.human.passive_scale, /*knows_tissue=*/true);
 }
 
 limb::LimbParams controller_limb(const Config& config) {
   return limb_from(config, config.model.mass_scale, config.model.length_scale, config.model.gravity_form,
-                   config.model.passive_moments, config.model.passive_scale);
+                   config.model.passive_moments, config.model.passive_scale, config.model.tissue);
 }
 
 }  // namespace limbmpc::experiment

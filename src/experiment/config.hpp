@@ -54,6 +54,9 @@ struct ModelConfig {
   // Whether the config gave them (else they follow human.*); see LegConfig.
   bool passive_moments_given = false;
   bool passive_scale_given = false;
+  // Whether the model knows the person's tissue: each contact's K is then
+  // the paddle's stiffness in series with the tissue's (human.tissue).
+  bool tissue = false;
 };
 
 // The MuJoCo scene and what the experiment sets in it from code.

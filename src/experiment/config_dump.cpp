@@ -170,6 +170,9 @@ std::string dump(const Config& c, bool derived) {
       << "  mass: " << n(h.mass) << "\n";
   s << "  passive_moments: " << limb::to_string(h.passive_moments) << "\n"
     << "  passive_scale: " << n(h.passive_scale) << "\n";
+  // Only with tissue: the configs (and hashes) from before it existed stay as they were.
+  if (h.tissue != TissueState::none)
+    s << "  tissue: " << to_string(h.tissue) << "\n  tissue_scale: " << n(h.tissue_scale) << "\n";
   s << "leg:\n  gravity: " << n(c.leg.gravity) << "\n";
   const bool links = derived || c.leg.links_given;
   s << (links ? std::string("  links:\n")
@@ -192,6 +195,7 @@ std::string dump(const Config& c, bool derived) {
     << "\n";
   if (derived || c.model.passive_scale_given) s << "  passive_scale: " << n(c.model.passive_scale) << "\n";
   else s << "  # passive_scale: human.passive_scale\n";
+  if (c.model.tissue) s << "  tissue: true\n";
   return s.str();
 }
 

@@ -11,6 +11,7 @@
 #include "limb/anthropometry.hpp"
 #include "limb/body_presets.hpp"
 #include "limb/leg_passive.hpp"
+#include "experiment/tissue.hpp"
 #include "limb/limb_params.hpp"
 #include "sim/limb_description.hpp"
 
@@ -24,6 +25,10 @@ struct HumanConfig {
   double mass = 0.0;     // kg (not used by paper_ragdoll)
   limb::PassiveModelKind passive_moments = limb::PassiveModelKind::none;
   double passive_scale = 1.0;  // 1 = the healthy adults the model was fitted to
+  // Soft tissue under the paddles (experiment/tissue.hpp): none (a rigid
+  // limb, the paper's), relaxed or tensed muscle; its stiffness times tissue_scale.
+  TissueState tissue = TissueState::none;
+  double tissue_scale = 1.0;
 
   bool is_paper_ragdoll() const { return preset == limb::kPaperRagdoll; }
 };

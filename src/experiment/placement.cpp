@@ -1,6 +1,7 @@
 #include "experiment/placement.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -66,6 +67,11 @@ limb::LimbParams simulated_leg(sim::World& world) {
     c.link = link;
     c.distance = config.paddle_distance[i];
     c.stiffness = config.gains[i].stiffness;
+    // On tissue the paddle acts through it: the two in series (the tissue's
+    // taken isotropic, as the controller's model takes it).
+    if (ids.paddles[i].tissue_joint >= 0)
+      c.stiffness = (c.stiffness.inverse() +
+                     limb::Mat2::Identity() / m->jnt_stiffness[ids.paddles[i].tissue_joint]).inverse();
     c.radius = 0.5 - distance;
     p.contacts.push_back(c);
   }
@@ -102,11 +108,22 @@ Placement place_paddles(sim::World& world) {
   for (int i = 0; i < ids.paddle_count(); ++i) {
     const sim::PaddleIds& p = ids.paddles[i];
     out.contact_point.push_back(out.hip + points.segment<2>(2 * i));
-    const limb::Vec2 centre = out.contact_point[i] + p.half_thickness * normals.segment<2>(2 * i);
+    const limb::Vec2 n = normals.segment<2>(2 * i);
+    const limb::Vec2 f = out.predicted_force.segment<2>(2 * i);
+    // On tissue the face sinks toward the paddle by the normal force over
+    // the tissue's stiffness: the paddle starts that much nearer the limb,
+    // so that the face meets it where a rigid paddle would.
+    const limb::Vec2 face = out.contact_point[i] + p.half_thickness * n;
+    limb::Vec2 centre = face;
+    if (p.tissue_joint >= 0) {
+      const double k = world.model()->jnt_stiffness[p.tissue_joint];
+      const double pressed = std::max(0.0, -f.dot(n)) / k;
+      centre = face - pressed * n;
+      d->qpos[p.qpos_tissue] = -pressed;
+    }
     d->qpos[p.qpos_x] = centre.x() - p.origin[0];
     d->qpos[p.qpos_z] = centre.y() - p.origin[2];
     d->qpos[p.qpos_pitch] = q[out.true_leg.contacts[i].link];
-    const limb::Vec2 f = out.predicted_force.segment<2>(2 * i);
     world.controller().set_equilibrium(i, centre + world.config().gains[i].stiffness.partialPivLu().solve(f));
   }
   world.forward();

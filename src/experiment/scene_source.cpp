@@ -8,6 +8,7 @@
 #include "experiment/config_dump.hpp"
 #include "experiment/human.hpp"
 #include "sim/human_scene.hpp"
+#include "sim/tissue_scene.hpp"
 
 namespace limbmpc::experiment {
 
@@ -28,6 +29,16 @@ SceneSource scene_source(const Config& config) {
     s.label = std::string("generated scene (") + (s.limb == &sim::right_leg() ? "" : s.limb->name + ", ") +
               limb::to_string(h.sex) + ", " + format_number(h.stature) + " m, " +
               format_number(h.mass) + " kg)";
+  }
+  // Soft tissue: a sprung face under each paddle, compiled from the text
+  // (the built-in scenes include no other file).
+  if (config.human.tissue != TissueState::none) {
+    std::vector<std::string> links;
+    for (const auto& p : config.paddles) links.push_back(p.link);
+    s.text = sim::with_tissue(s.text, *s.limb,
+                              tissue_springs(config.human.tissue, config.human.tissue_scale, links), s.label);
+    s.label += std::string(" with ") + to_string(config.human.tissue) + " tissue";
+    s.path.clear();
   }
   s.digest = hash_text(s.text);
   return s;

@@ -155,6 +155,8 @@ Scene Scene::from_model(mjModel* raw, const std::string& path, const LimbDescrip
     p.dof_x = m->jnt_dofadr[p.joint_x];
     p.dof_z = m->jnt_dofadr[p.joint_z];
     p.dof_pitch = m->jnt_dofadr[p.joint_pitch];
+    p.tissue_joint = mj_name2id(m, mjOBJ_JOINT, (n + "_tissue").c_str());
+    if (p.tissue_joint >= 0) p.qpos_tissue = m->jnt_qposadr[p.tissue_joint];
     p.mass = m->body_subtreemass[p.body];
     p.half_thickness = m->geom_size[3 * p.geom + 2];
     for (int k = 0; k < 3; ++k) p.origin[k] = m->body_pos[3 * p.body + k];

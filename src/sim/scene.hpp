@@ -18,6 +18,7 @@ struct PaddleIds {
   int joint_x = -1, joint_z = -1, joint_pitch = -1;
   int qpos_x = -1, qpos_z = -1, qpos_pitch = -1;  // addresses in qpos
   int dof_x = -1, dof_z = -1, dof_pitch = -1;     // addresses in qvel / qfrc
+  int tissue_joint = -1, qpos_tissue = -1;        // the sprung face under it (sim/tissue_scene.hpp); -1: none
   double mass = 0.0;
   double half_thickness = 0.0;  // box half size along its face normal
   std::array<double, 3> origin{};  // body position at qpos = 0
