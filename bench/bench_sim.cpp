@@ -256,13 +256,17 @@ int main(int argc, char** argv) {
               " loop; noslip: the constraint stage's extra cost with noslip on the same states; sensing: one reading)\n");
   // The 1 kHz metrics' cost: a reading and a monitor update every step.
   std::ostringstream t;
-  t << "| pose | scene | plain step (us) | read + monitored step (us) | overhead (us) | overhead (% of the step) | "
-       "update alone (us) |\n|---|---|---|---|---|---|---|\n";
+  // Two estimates: the parts timed alone (a reading, 20000 repeats; an update,
+  // 200000) against the closed-loop step; and the difference of whole
+  // monitored and plain blocks, which on a loaded machine is mostly noise.
+  t << "| pose | scene | closed-loop step (us) | reading (us) | update (us) | parts, % of the step | "
+       "plain block (us) | monitored block (us) | block difference (%) |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const Case& c : cases) {
-    const double plain = median(c.plain_us), with = median(c.monitored_us);
-    char row[256];
-    std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.2f | %.3f | %.2f | %.4f |\n", c.pose.name, c.label.c_str(),
-                  plain, with, with - plain, 100.0 * (with - plain) / plain, c.update_us);
+    const double step = median(c.closed_us), plain = median(c.plain_us), with = median(c.monitored_us);
+    char row[320];
+    std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.3f | %.4f | %.2f | %.2f | %.2f | %+.2f |\n", c.pose.name,
+                  c.label.c_str(), step, c.sensing_us, c.update_us, 100.0 * (c.sensing_us + c.update_us) / step,
+                  plain, with, 100.0 * (with - plain) / plain);
     t << row;
   }
   std::printf("\n1 kHz metrics (medians of %d alternating blocks of %d steps):\n%s", blocks, per_block,
@@ -275,7 +279,9 @@ int main(int argc, char** argv) {
       << "lost contact, platform contact, trunk displacement); before, only the control instants were read. "
       << "Blocks of " << per_block << " plain `World::step()` calls alternate with blocks of `World::step(&reading)` "
       << "+ `StepMonitor::update` on the same held world, " << blocks << " of each; the table gives medians of the "
-      << "block means. The issue's target: at most 2 % of the trial's physics.\n\n"
+      << "block means, and the reading and the update timed alone (the monitor's cost is their sum; the block "
+      << "difference is the same cost measured whole, and under a shared machine's load mostly noise). The issue's "
+      << "target: at most 2 % of the trial's physics.\n\n"
       << "- commit " << kGitCommit << (kGitDirty ? " (dirty)" : "") << ", MuJoCo " << mj_versionString() << "\n"
       << "- machine: " << std::thread::hardware_concurrency() << " hardware threads, "
       << cpu_model() << "\n"
