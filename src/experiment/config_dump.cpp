@@ -134,6 +134,12 @@ std::string dump(const Config& c, bool derived) {
     << "  latency: " << n(sn.latency) << "\n"
     << "  force_filter_hz: " << n(sn.force_filter_hz) << "\n"
     << "  seed: " << sn.seed << "\n";
+  // The angle filter's keys only when it is on: the configs (and hashes)
+  // from before it existed stay as they were.
+  if (sn.angle_filter != sim::AngleFilterKind::none)
+    s << "  angle_filter: " << sim::to_string(sn.angle_filter) << "\n"
+      << "  angle_filter_hz: " << n(sn.angle_filter_hz) << "\n"
+      << "  kalman_process_noise: " << n(sn.kalman_process_noise) << "\n";
   const ProtocolConfig& p = c.protocol;
   s << "protocol:\n"
     << "  start: " << numbers(p.start) << "\n"
@@ -151,6 +157,8 @@ std::string dump(const Config& c, bool derived) {
   s << "metrics:\n"
     << "  max_slip: " << n(c.metrics.max_slip) << "\n"
     << "  lost_contact_time: " << n(c.metrics.lost_contact_time) << "\n";
+  // Written only when on: the configs (and hashes) from before it existed stay as they were.
+  if (c.output.trace_hz != OutputConfig{}.trace_hz) s << "output:\n  trace_hz: " << n(c.output.trace_hz) << "\n";
   const HumanConfig& h = c.human;
   s << "human:\n";
   if (!h.preset.empty()) s << "  preset: " << h.preset << "\n";
@@ -162,6 +170,9 @@ std::string dump(const Config& c, bool derived) {
       << "  mass: " << n(h.mass) << "\n";
   s << "  passive_moments: " << limb::to_string(h.passive_moments) << "\n"
     << "  passive_scale: " << n(h.passive_scale) << "\n";
+  // Only with tissue: the configs (and hashes) from before it existed stay as they were.
+  if (h.tissue != TissueState::none)
+    s << "  tissue: " << to_string(h.tissue) << "\n  tissue_scale: " << n(h.tissue_scale) << "\n";
   s << "leg:\n  gravity: " << n(c.leg.gravity) << "\n";
   const bool links = derived || c.leg.links_given;
   s << (links ? std::string("  links:\n")
@@ -186,6 +197,7 @@ std::string dump(const Config& c, bool derived) {
     << "\n";
   if (derived || c.model.passive_scale_given) s << "  passive_scale: " << n(c.model.passive_scale) << "\n";
   else s << "  # passive_scale: human.passive_scale\n";
+  if (c.model.tissue) s << "  tissue: true\n";
   return s.str();
 }
 
