@@ -158,6 +158,10 @@ def main(root):
     for rows in runs.values():
         commits |= summarise(rows)["commits"]
     lines += [f"Commit(s) that produced the trials: {', '.join(sorted(commits)) or '-'}.", ""]
+    missing = [f"{sc}/{c}" for sc, _ in SCENARIOS for c in CONTROLLERS if (sc, c) not in runs]
+    if missing:
+        lines += ["Not run (scripts/planning.sh runs them in priority order; the session's time ran out): " +
+                  ", ".join(missing) + ".", ""]
     lines += ["Columns: success as the paper defines it, of the reachable goals (unreachable ones are not run); held: "
               "the 5 s hold at the goal completed; peak force: the largest paddle force of any trial (N); slip: the "
               "largest slip of any trial (cm); time to goal: median over successful trials (s); prediction error: "
