@@ -7,16 +7,19 @@
 # writes each run's trials_brief.csv (one line per trial: the outcome, the
 # solve times and the adaptive estimates, taken from the trial folders) and
 # results/planning/README.md from those files.
-#   scripts/planning.sh [SCENARIO...]   (default: arm table1_30 edge passive)
+#   scripts/planning.sh [SCENARIO | SCENARIO/CONTROLLER ...]
 # Scenarios (configs/planning_<scenario>.yaml): passive (8 trials), table1_30
 # (18), edge (17), arm (20). Resumable: rerun to finish an interrupted run.
+# With no arguments every scenario with every controller, most important
+# first (PRIORITY below): the order it was run in, on a machine shared by
+# five agents, until the time ran out (results/planning/README.md lists
+# what has been run).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out=${LIMBMPC_RESULTS_DIR:-results}/planning
 jobs=${LIMBMPC_JOBS:-2}
 bin=${LIMBMPC_BIN:-build/limbmpc}  # a copy of the binary keeps a long run safe from rebuilds
 [ -x "$bin" ] || { echo "$bin is missing: build it first" >&2; exit 2; }
-[ $# -eq 0 ] && set -- arm table1_30 edge passive
 
 # name | --set overrides (space-separated key=value)
 controllers=(
@@ -30,12 +33,24 @@ controllers=(
   "combined|controller.type=adaptive_mpc controller.adaptive_mpc.stages=5 controller.adaptive_mpc.velocity_gain=9"
 )
 
+PRIORITY=(
+  table1_30/paper_mpc table1_30/adaptive arm/paper_mpc arm/tracking_mpc arm/horizon5 arm/adaptive arm/combined
+  table1_30/combined table1_30/tracking_mpc table1_30/horizon5 edge/tracking_mpc edge/combined edge/horizon5
+  table1_30/horizon3 table1_30/horizon10 table1_30/horizon5_relin passive/paper_mpc passive/adaptive
+  edge/paper_mpc passive/combined edge/horizon10 edge/horizon5_relin arm/horizon3 arm/horizon10 arm/horizon5_relin
+  edge/horizon3 edge/adaptive passive/tracking_mpc passive/horizon3 passive/horizon5 passive/horizon10
+  passive/horizon5_relin
+)
+[ $# -eq 0 ] && set -- "${PRIORITY[@]}"
+
 start=$(date +%s)
-for scenario in "$@"; do
+for arg in "$@"; do
+  scenario=${arg%%/*}
   config=configs/planning_$scenario.yaml
   [ -f "$config" ] || { echo "unknown scenario: $scenario" >&2; exit 2; }
   for entry in "${controllers[@]}"; do
     name=${entry%%|*}
+    [ "$arg" = "$scenario" ] || [ "$arg" = "$scenario/$name" ] || continue
     sets=()
     for kv in ${entry#*|}; do sets+=(--set "$kv"); done
     echo "== $scenario / $name" >&2
