@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: 2c76434b64388e93597a6f3cced7fa549ceba523
+git_commit: e1a594b0de3e5cbff51d2236f0872ea27be536e0
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 26169
+pid: 12891
 threads: 2
 shard: 0/1
 sweep_hash: cf90ebb9e738f7b2
 trials: 25
-started: 2026-12-17T11:01:19Z
-ended: 2026-12-17T11:01:30Z
+started: 2026-12-21T19:12:31Z
+ended: 2026-12-21T19:12:56Z
