@@ -67,6 +67,19 @@ def mean_sd(values, digits):
     return f"{fmt(statistics.mean(values), digits)} ± {fmt(statistics.stdev(values), digits)}"
 
 
+def key(r):
+    """What makes two limbs' trials the same trial: study, goal angles, setting."""
+    return (r["study"], round(num(r["goal_thigh"]), 6), round(num(r["goal_shank"]), 6), r["setting"])
+
+
+def angles_name(rows, r):
+    """The paper's leg's name for r's goal (matched by angles), else r's own."""
+    for b in rows:
+        if b["limb"] == "two_paddles" and key(b) == key(r):
+            return b["goal"]
+    return r["goal"]
+
+
 def ok(r):
     return r["success"] == "true"
 
@@ -101,8 +114,9 @@ def outcome(r):
 
 
 def fig4(rows):
+    # Goals are matched by their angles (a limb's goal names may spell them differently).
     goals = [r["goal"] for r in rows if r["limb"] == "two_paddles" and r["study"] == "fig4"]
-    by = {(r["limb"], r["goal"]): r for r in rows if r["study"] == "fig4"}
+    by = {(r["limb"], angles_name(rows, r)): r for r in rows if r["study"] == "fig4"}
     lines = ["# Fig. 4's 25 goals on each limb", "",
              "Outcome per goal: success; failed (ran and did not meet the criteria, with the reason); or",
              "unreachable (the goal pose puts the leg into the platform; the trial ran all the same, and failed).", "",
@@ -177,10 +191,10 @@ def report_lines(rows):
               "successfully: the mean of each paddle's peak normal force (N), and the largest slip (cm).", "",
               "| Limb | Trials both lift | thigh paddle | shank paddle | heel paddle | max slip |",
               "|---|---|---|---|---|---|"]
-    base = {(r["study"], r["id"]): r for r in rows if r["limb"] == "two_paddles"}
+    base = {key(r): r for r in rows if r["limb"] == "two_paddles"}
     for limb, _ in LIMBS[1:]:
-        pairs = [(base[(r["study"], r["id"])], r) for r in rows
-                 if r["limb"] == limb and (r["study"], r["id"]) in base and ok(r) and ok(base[(r["study"], r["id"])])]
+        pairs = [(base[key(r)], r) for r in rows
+                 if r["limb"] == limb and key(r) in base and ok(r) and ok(base[key(r)])]
 
         def mean(values, digits=1):
             values = [v for v in values if not math.isnan(v)]

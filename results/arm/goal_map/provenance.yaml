@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: 6458d4b4c27b5582610004b6a1dab7bf108902d7
+git_commit: 940cc3e1014de006d5d9da550b8159bbf19bce9d
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 3037
+pid: 15524
 threads: 2
 shard: 0/1
 sweep_hash: 6338d067a79f0147
 trials: 60
-started: 2026-12-17T11:22:24Z
-ended: 2026-12-17T11:22:50Z
+started: 2026-12-21T19:17:05Z
+ended: 2026-12-21T19:18:02Z
