@@ -50,9 +50,7 @@ human:
   passive_scale: 1
 leg:
   gravity: 9.81
-  links:
-    - {name: "thigh", length: 0.42672, mass: 12.3, radius: 0.0618744, com_fraction: 0.5}
-    - {name: "shank", length: 0.41402, mass: 4.95, radius: 0.0476123, com_fraction: 0.5}
+  # links: the person's nominal leg (human)
 paddles:
   - {link: "thigh", distance: 0.2, stiffness: 1000, damping: 600}
   - {link: "shank", distance: 0.198, stiffness: 1000, damping: 600}
@@ -60,8 +58,8 @@ model:
   gravity_form: paper_eq20
   mass_scale: 1
   length_scale: 1
-  passive_moments: none
-  passive_scale: 1
+  passive_moments: human
+  # passive_scale: human.passive_scale
 sweep:
   goals:
     - {name: goal1, q: [0.628, 0.385]}
@@ -70,23 +68,35 @@ sweep:
     - name: controller
       options:
         - {name: paper}
-        - {name: tracking, set: {controller.type: tracking_mpc, controller.velocity_gain: 3}}
+        - {name: tracking, set: {controller.type: tracking_mpc, controller.tracking_mpc.velocity_gain: 9}}
     - name: sensing
       options:
         - {name: exact}
-        - {name: angle0.005, set: {sensing.angle_noise: 0.005}}
-        - {name: angle0.01, set: {sensing.angle_noise: 0.01}}
-        - {name: angle0.02, set: {sensing.angle_noise: 0.02}}
-        - {name: force1, set: {sensing.force_noise: 1}}
-        - {name: force2, set: {sensing.force_noise: 2}}
-        - {name: force5, set: {sensing.force_noise: 5}}
+        - {name: angle0.005_seed1, set: {sensing.angle_noise: 0.005, sensing.seed: 1}}
+        - {name: angle0.005_seed2, set: {sensing.angle_noise: 0.005, sensing.seed: 2}}
+        - {name: angle0.005_seed3, set: {sensing.angle_noise: 0.005, sensing.seed: 3}}
+        - {name: angle0.005_seed4, set: {sensing.angle_noise: 0.005, sensing.seed: 4}}
+        - {name: angle0.01_seed1, set: {sensing.angle_noise: 0.01, sensing.seed: 1}}
+        - {name: angle0.01_seed2, set: {sensing.angle_noise: 0.01, sensing.seed: 2}}
+        - {name: angle0.01_seed3, set: {sensing.angle_noise: 0.01, sensing.seed: 3}}
+        - {name: angle0.01_seed4, set: {sensing.angle_noise: 0.01, sensing.seed: 4}}
+        - {name: angle0.02_seed1, set: {sensing.angle_noise: 0.02, sensing.seed: 1}}
+        - {name: angle0.02_seed2, set: {sensing.angle_noise: 0.02, sensing.seed: 2}}
+        - {name: angle0.02_seed3, set: {sensing.angle_noise: 0.02, sensing.seed: 3}}
+        - {name: angle0.02_seed4, set: {sensing.angle_noise: 0.02, sensing.seed: 4}}
+        - {name: force1_seed1, set: {sensing.force_noise: 1, sensing.seed: 1}}
+        - {name: force1_seed2, set: {sensing.force_noise: 1, sensing.seed: 2}}
+        - {name: force1_seed3, set: {sensing.force_noise: 1, sensing.seed: 3}}
+        - {name: force1_seed4, set: {sensing.force_noise: 1, sensing.seed: 4}}
+        - {name: force2_seed1, set: {sensing.force_noise: 2, sensing.seed: 1}}
+        - {name: force2_seed2, set: {sensing.force_noise: 2, sensing.seed: 2}}
+        - {name: force2_seed3, set: {sensing.force_noise: 2, sensing.seed: 3}}
+        - {name: force2_seed4, set: {sensing.force_noise: 2, sensing.seed: 4}}
+        - {name: force5_seed1, set: {sensing.force_noise: 5, sensing.seed: 1}}
+        - {name: force5_seed2, set: {sensing.force_noise: 5, sensing.seed: 2}}
+        - {name: force5_seed3, set: {sensing.force_noise: 5, sensing.seed: 3}}
+        - {name: force5_seed4, set: {sensing.force_noise: 5, sensing.seed: 4}}
         - {name: latency0.05, set: {sensing.latency: 0.05}}
         - {name: latency0.1, set: {sensing.latency: 0.1}}
         - {name: latency0.2, set: {sensing.latency: 0.2}}
-    - name: seed
-      options:
-        - {name: seed1, set: {sensing.seed: 1}}
-        - {name: seed2, set: {sensing.seed: 2}}
-        - {name: seed3, set: {sensing.seed: 3}}
-        - {name: seed4, set: {sensing.seed: 4}}
-  group_by: [controller, sensing]
+  group_by: none

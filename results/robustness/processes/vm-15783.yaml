@@ -1,0 +1,13 @@
+limbmpc_version: 0.1.0
+git_commit: 940cc3e1014de006d5d9da550b8159bbf19bce9d
+git_dirty: false
+mujoco_version: 2.2.2
+compiler: "12.2.0"
+host: vm
+pid: 15783
+threads: 2
+shard: 0/1
+sweep_hash: 320dcd83f6a0b693
+trials: 112
+started: 2026-12-21T19:18:43Z
+ended: 2026-12-21T19:21:27Z
