@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: 0665eafc4b5eb50af05a12cfcdcfde8d2186e051
+git_commit: 90779af5cde2ecac1305a84a03c4b2db0f90aa33
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 18073
+pid: 16902
 threads: 2
 shard: 0/1
 sweep_hash: 4d246efa4b816972
 trials: 108
-started: 2026-12-15T04:23:25Z
-ended: 2026-12-15T04:25:09Z
+started: 2026-12-21T19:23:43Z
+ended: 2026-12-21T19:27:15Z
