@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: 0e09f36d3d464c341f65b684deaa5cc68586ab7e
+git_commit: 908f948fa0bdeb0c698ec8b60e9450022d55988d
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 30912
+pid: 17935
 threads: 2
 shard: 0/1
 sweep_hash: 232d01dde7cfb546
 trials: 25
-started: 2026-12-15T03:15:59Z
-ended: 2026-12-15T03:16:10Z
+started: 2026-12-21T19:36:37Z
+ended: 2026-12-21T19:37:02Z

@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: 0e09f36d3d464c341f65b684deaa5cc68586ab7e
+git_commit: 908f948fa0bdeb0c698ec8b60e9450022d55988d
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 30689
+pid: 17610
 threads: 2
 shard: 0/1
 sweep_hash: 1c11183f7c8ff5ce
 trials: 268
-started: 2026-12-15T03:13:11Z
-ended: 2026-12-15T03:15:59Z
+started: 2026-12-21T19:30:39Z
+ended: 2026-12-21T19:36:37Z
