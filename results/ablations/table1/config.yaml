@@ -50,9 +50,7 @@ human:
   passive_scale: 1
 leg:
   gravity: 9.81
-  links:
-    - {name: "thigh", length: 0.42672, mass: 12.3, radius: 0.0618744, com_fraction: 0.5}
-    - {name: "shank", length: 0.41402, mass: 4.95, radius: 0.0476123, com_fraction: 0.5}
+  # links: the person's nominal leg (human)
 paddles:
   - {link: "thigh", distance: 0.2, stiffness: 1000, damping: 600}
   - {link: "shank", distance: 0.198, stiffness: 1000, damping: 600}
@@ -60,8 +58,8 @@ model:
   gravity_form: paper_eq20
   mass_scale: 1
   length_scale: 1
-  passive_moments: none
-  passive_scale: 1
+  passive_moments: human
+  # passive_scale: human.passive_scale
 sweep:
   goals:
     - {name: goal1, q: [0.628, 0.385]}
@@ -75,8 +73,8 @@ sweep:
         - {name: no_normal_band, set: {controller.type: paper_mpc_no_normal_band}}
         - {name: no_step_limit, set: {controller.type: paper_mpc_no_step_limit}}
         - {name: kinematic, set: {controller.type: kinematic}}
-        - {name: velocity, set: {controller.type: velocity_mpc, controller.velocity_gain: 3}}
-        - {name: tracking, set: {controller.type: tracking_mpc, controller.velocity_gain: 3}}
+        - {name: velocity, set: {controller.type: velocity_mpc, controller.velocity_mpc.velocity_gain: 9}}
+        - {name: tracking, set: {controller.type: tracking_mpc, controller.tracking_mpc.velocity_gain: 9}}
     - name: setting
       options:
         - name: k500

@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: 0e09f36d3d464c341f65b684deaa5cc68586ab7e
+git_commit: 2c33aefcf0cd00eb22d026fb70127b9a08a1d4d4
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 31911
+pid: 19911
 threads: 2
 shard: 0/1
 sweep_hash: 14ac99e5e70cc588
 trials: 200
-started: 2026-12-15T03:18:18Z
-ended: 2026-12-15T03:20:15Z
+started: 2026-12-21T19:43:08Z
+ended: 2026-12-21T19:45:23Z
