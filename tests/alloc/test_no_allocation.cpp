@@ -156,22 +156,26 @@ TEST(NoAllocation, TheOneKilohertzLoopWithPassiveMoments) {
 namespace limbmpc {
 namespace {
 
+// 2000 physics steps of the config's limb held by its paddles at `pose`
+// allocate nothing, and every paddle stays in contact.
+void expect_the_loop_allocates_nothing(const char* text, const limb::JointVector& pose) {
+  const experiment::Config config = experiment::parse_config(text, "alloc.yaml");
+  const sim::Scene scene = experiment::load_scene(config);
+  sim::World world(scene, experiment::world_config(config));
+  world.set_limb_pose(pose);
+  experiment::place_paddles(world, config.controller.mpc.limits.f_break);
+  sim::Measurement reading;
+  world.step(&reading);
+  testing::CountAllocations counter;
+  for (int k = 0; k < 2000; ++k) world.step(&reading);
+  EXPECT_EQ(counter.count(), 0) << text;
+  for (int i = 0; i < scene.ids().paddle_count(); ++i) EXPECT_GT(reading.paddles[i].contacts, 0) << text << " paddle " << i;
+}
+
 // The arm's 1 kHz loop, in its built-in scene and in a generated one.
 TEST(NoAllocation, TheOneKilohertzLoopOfTheArm) {
-  for (const char* text : {"limb: right_arm\n", "limb: right_arm\nhuman: {preset: female_p05}\n"}) {
-    const experiment::Config config = experiment::parse_config(text, "alloc.yaml");
-    const sim::Scene scene = experiment::load_scene(config);
-    sim::World world(scene, experiment::world_config(config));
-    world.set_limb_pose(limb::joint_vector(std::vector<double>{0.6, 1.0}));
-    experiment::place_paddles(world);
-    sim::Measurement reading;
-    world.step(&reading);
-    testing::CountAllocations counter;
-    for (int k = 0; k < 2000; ++k) world.step(&reading);
-    EXPECT_EQ(counter.count(), 0) << text;
-    EXPECT_GT(reading.paddles[0].contacts, 0) << text;
-    EXPECT_GT(reading.paddles[1].contacts, 0) << text;
-  }
+  for (const char* text : {"limb: right_arm\n", "limb: right_arm\nhuman: {preset: female_p05}\n"})
+    expect_the_loop_allocates_nothing(text, limb::joint_vector(std::vector<double>{0.6, 1.0}));
 }
 
 // horizon_mpc's planning at N = 10 (40 unknowns, 80 rows): linearise,
@@ -226,16 +230,7 @@ TEST(NoAllocation, TheOneKilohertzLoopAndTheModelOfTheThreePaddleAndThreeLinkLeg
   for (const char* text : {"limb: right_leg_heel\n", "limb: right_leg_three_links\n"}) {
     const experiment::Config config = experiment::parse_config(text, "alloc.yaml");
     ASSERT_EQ(config.paddles.size(), 3u) << text;
-    const sim::Scene scene = experiment::load_scene(config);
-    sim::World world(scene, experiment::world_config(config));
-    world.set_limb_pose(limb::joint_vector(config.protocol.start));
-    experiment::place_paddles(world);
-    sim::Measurement reading;
-    world.step(&reading);
-    testing::CountAllocations counter;
-    for (int k = 0; k < 2000; ++k) world.step(&reading);
-    EXPECT_EQ(counter.count(), 0) << text;
-    for (int i = 0; i < 3; ++i) EXPECT_GT(reading.paddles[i].contacts, 0) << text << " paddle " << i;
+    expect_the_loop_allocates_nothing(text, limb::joint_vector(config.protocol.start));
 
     const limb::LimbModel model(experiment::controller_limb(config));
     const limb::JointVector q = limb::joint_vector(config.protocol.start);
