@@ -24,6 +24,16 @@ Eigen::VectorXd pushes(const LimbModel& model, const JointVector& q, const Conta
   return lambda;
 }
 
+// Column i: the joint torques of a unit push along contact i's inward normal.
+Eigen::MatrixXd push_matrix(const LimbModel& model, const JointVector& q) {
+  const ContactVector normals = model.contact_normals(q);
+  const ContactJacobian jac = model.contact_jacobian(q);
+  Eigen::MatrixXd push(model.joints(), model.contacts());
+  for (int i = 0; i < model.contacts(); ++i)
+    push.col(i) = -jac.middleRows<2>(2 * i).transpose() * normals.segment<2>(2 * i);
+  return push;
+}
+
 JointVector imbalance(const LimbModel& model, const JointVector& q, const ContactVector& f) {
   return model.gravity(q) + model.passive(q) - model.contact_jacobian(q).transpose() * f;
 }
@@ -55,11 +65,7 @@ TEST(NormalHoldingForce, AHeelSupportPushesWhereTheLeastNormBalancePulls) {
   q << 0.628, 0.385;  // the paper's Goal 1
   // The least-norm balance of the three pushes needs one to pull here
   // (the case the function exists for); check that first.
-  const ContactVector normals = model.contact_normals(q);
-  const ContactJacobian jac = model.contact_jacobian(q);
-  Eigen::MatrixXd push(2, 3);
-  for (int i = 0; i < 3; ++i)
-    push.col(i) = -jac.middleRows<2>(2 * i).transpose() * normals.segment<2>(2 * i);
+  const Eigen::MatrixXd push = push_matrix(model, q);
   const Eigen::VectorXd least_norm =
       push.completeOrthogonalDecomposition().solve(Eigen::VectorXd(model.gravity(q)));
   ASSERT_LT(least_norm.minCoeff(), 0.0);
@@ -97,11 +103,7 @@ TEST(NormalHoldingForce, RandomRedundantChainsMatchTheClosedForm) {
     LimbParams p = testing::random_chain(rng, 2, GravityForm::energy_gradient);  // three contacts
     const LimbModel model(p);
     const JointVector q = testing::random_pose(rng, 2);
-    const ContactVector normals = model.contact_normals(q);
-    const ContactJacobian jac = model.contact_jacobian(q);
-    Eigen::MatrixXd push(2, model.contacts());
-    for (int i = 0; i < model.contacts(); ++i)
-      push.col(i) = -jac.middleRows<2>(2 * i).transpose() * normals.segment<2>(2 * i);
+    const Eigen::MatrixXd push = push_matrix(model, q);
     const Eigen::VectorXd load = model.gravity(q);
     const auto decomposition = push.completeOrthogonalDecomposition();
     if (decomposition.rank() < 2) continue;
