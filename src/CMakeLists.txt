@@ -55,7 +55,7 @@ limbmpc_library(limbmpc_render
   DEPS limbmpc_sim limbmpc_common PNG::PNG EGL::EGL glfw)
 
 limbmpc_library(limbmpc_experiment
-  SOURCES experiment/config.cpp experiment/config_dump.cpp experiment/human.cpp experiment/scene_source.cpp
+  SOURCES experiment/config.cpp experiment/config_schema.cpp experiment/config_dump.cpp experiment/human.cpp experiment/scene_source.cpp
           experiment/world_setup.cpp experiment/placement.cpp experiment/hold.cpp experiment/path_planner.cpp
           experiment/trial.cpp experiment/step_monitor.cpp experiment/metrics.cpp experiment/trial_output.cpp experiment/sweep.cpp
           experiment/manifest.cpp experiment/run_folder.cpp experiment/progress.cpp experiment/runner.cpp

@@ -89,7 +89,7 @@ limbmpc_test(test_metrics
   DEPS limbmpc_experiment)
 
 limbmpc_test(test_config
-  SOURCES experiment/test_config.cpp experiment/test_human_config.cpp
+  SOURCES experiment/test_config.cpp experiment/test_human_config.cpp experiment/test_config_schema.cpp
   DEPS limbmpc_experiment)
 
 limbmpc_test(test_cli

@@ -2,6 +2,7 @@
 
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "common/number_format.hpp"
@@ -22,7 +23,8 @@ std::string word_list(const std::vector<std::string>& words) {
   return out;
 }
 
-// A table cell: a '|' would end it.
+}  // namespace
+
 std::string cell(const std::string& s) {
   std::string out;
   for (const char c : s) {
@@ -31,8 +33,6 @@ std::string cell(const std::string& s) {
   }
   return out;
 }
-
-}  // namespace
 
 Key number(std::string name, double default_value, yaml::Range range, std::string doc) {
   return {std::move(name), Type::number, default_value, range, {}, std::move(doc)};
@@ -84,6 +84,28 @@ void read(yaml::Reader& reader, const Key& key, Value& value) {
       return;
     }
   }
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned char>(c));
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
 }
 
 std::string yaml_text(const Value& value) {

@@ -14,6 +14,7 @@
 #include "common/yaml_reader.hpp"
 #include "mpc/limb_controller.hpp"
 #include "experiment/config_dump.hpp"
+#include "experiment/config_schema.hpp"
 #include "limb/planar_leg_passive.hpp"
 #include "sim/scene.hpp"
 
@@ -28,24 +29,20 @@ constexpr double kLegacyVelocityGain = 3.0;
 
 // The controller's links and gravity, from `leg` or from the mapping form of
 // `limb` (read twice when both are there: the links are given once).
-void read_leg(Reader r, LegConfig& leg, const HumanConfig& human, const sim::LimbDescription& limb,
-              bool again = false) {
-  r.read("gravity", leg.gravity, Range::non_negative());
+void read_leg(Reader r, Config& config, const sim::LimbDescription& limb, bool again = false) {
+  LegConfig& leg = config.leg;
+  const HumanConfig& human = config.human;
+  read_section_keys(r, "leg", config);  // gravity, in leg or in the mapping form of limb
   if (!r.has("links") && !again) leg.links = nominal_links(human, limb);
   leg.links_given = leg.links_given || r.has("links");
   if (r.has("links")) {
     leg.links.clear();
     for (Reader item : r.list_of_maps("links")) {
       limb::LinkParams link;
-      item.read("name", link.name);
+      schema::read_fields(item, link_keys(), link);
       if (link.name.empty()) item.fail("name", "every link needs a name");
       for (const auto& other : leg.links)
         if (other.name == link.name) item.fail("name", "link name '" + link.name + "' is used twice");
-      item.read("length", link.length, Range::positive());
-      item.read("mass", link.mass, Range::positive());
-      item.read("radius", link.radius, Range::non_negative());
-      item.read("com_fraction", link.com_fraction, Range::closed(0.0, 1.0));
-      item.read("reach", link.reach, Range::non_negative());
       item.done();  // a misspelt key explains a missing one, so report it first
       if (!(link.length > 0.0)) item.fail("length", "is required and must be > 0");
       if (!(link.mass > 0.0)) item.fail("mass", "is required and must be > 0");
@@ -67,11 +64,6 @@ int link_index(const std::vector<limb::LinkParams>& links, const std::string& na
   return -1;
 }
 
-// A wrist's spring is explicit too: k h^2 <= I keeps it well inside its
-// stability limit; I = 0.0019 kg m^2 is every shipped paddle's pitch
-// inertia (models/*.xml), so at the 1 ms timestep k <= ~1900 N m/rad.
-constexpr double kMaxPitchStiffness = 1000.0;  // N m/rad
-
 void read_paddles(Reader& top, const LegConfig& leg, const sim::LimbDescription& limb,
                   std::vector<PaddleConfig>& paddles) {
   if (!top.has("paddles")) {
@@ -80,15 +72,9 @@ void read_paddles(Reader& top, const LegConfig& leg, const sim::LimbDescription&
     paddles.clear();
     for (Reader item : top.list_of_maps("paddles")) {
       PaddleConfig p;
-      item.read("link", p.link);
-      item.read("label", p.label);
+      schema::read_fields(item, paddle_keys(), p);
       if (item.has("label") && !sim::valid_paddle_label(p.label))
         item.fail("label", "'" + p.label + "' is not a label (a lower-case letter, then letters, digits or '_')");
-      item.read("distance", p.distance, Range::non_negative());
-      item.read("stiffness", p.stiffness, Range::positive());
-      item.read("damping", p.damping, Range::non_negative());
-      item.read("radius", p.radius, Range::non_negative());
-      item.read("pitch_stiffness", p.pitch_stiffness, Range::closed(0.0, kMaxPitchStiffness));
       item.done();
       const int k = link_index(leg.links, p.link);
       if (k < 0) item.fail("link", "names no link of leg.links ('" + p.link + "')");
@@ -160,13 +146,11 @@ void check_paddle_stability(const YAML::Node& root, const std::string& file, con
   }
 }
 
-void read_model(Reader r, ModelConfig& model, const HumanConfig& human, const LegConfig& leg) {
-  std::string form = limb::to_string(model.gravity_form);
-  r.read_choice("gravity_form", form, {"paper_eq20", "energy_gradient"});
-  model.gravity_form =
-      form == "paper_eq20" ? limb::GravityForm::paper_eq20 : limb::GravityForm::energy_gradient;
-  r.read("mass_scale", model.mass_scale, Range::positive());
-  r.read("length_scale", model.length_scale, Range::positive());
+void read_model(Reader r, Config& config) {
+  ModelConfig& model = config.model;
+  const HumanConfig& human = config.human;
+  const LegConfig& leg = config.leg;
+  read_section_keys(r, "model", config);
   // h(q) follows the simulated human unless given ("human" says so explicitly).
   std::string passive = "human";
   std::vector<std::string> choices = kPassiveNames;
@@ -177,7 +161,6 @@ void read_model(Reader r, ModelConfig& model, const HumanConfig& human, const Le
   model.passive_scale = human.passive_scale;
   model.passive_scale_given = r.has("passive_scale");
   r.read("passive_scale", model.passive_scale, Range{0.0, 10.0});
-  r.read("tissue", model.tissue);
   // The controller's leg is the world's scaled, and must be a leg too:
   // mass_scale 1e308 passed the range check and overflowed to an infinite mass.
   for (const auto& link : leg.links) {
@@ -193,7 +176,9 @@ void read_model(Reader r, ModelConfig& model, const HumanConfig& human, const Le
   r.done();
 }
 
-void read_human(Reader r, HumanConfig& human, const SceneConfig& scene) {
+void read_human(Reader r, Config& config) {
+  HumanConfig& human = config.human;
+  const SceneConfig& scene = config.scene;
   std::vector<std::string> presets = {limb::kPaperRagdoll};
   for (const auto& p : limb::body_presets()) presets.push_back(p.name);
   const bool named = r.has("preset");
@@ -208,15 +193,9 @@ void read_human(Reader r, HumanConfig& human, const SceneConfig& scene) {
   }
   r.read("stature", stature, Range::closed(kMinStature, kMaxStature));
   r.read("mass", mass, Range::closed(kMinMass, kMaxMass));
-  std::string passive = limb::to_string(human.passive_moments);
-  r.read_choice("passive_moments", passive, kPassiveNames);
-  human.passive_moments = *limb::parse_passive_model(passive);
-  r.read("passive_scale", human.passive_scale, Range{0.0, 10.0});
-  std::string tissue = to_string(human.tissue);
-  r.read_choice("tissue", tissue, {"none", "relaxed", "tensed"});
-  parse_tissue(tissue, human.tissue);
-  // A stiffness scale: finite and > 0 (a negative or infinite stiffness is no tissue).
-  r.read("tissue_scale", human.tissue_scale, Range{1e-3, 1e3});
+  // passive_moments, passive_scale, tissue and tissue_scale (a stiffness
+  // scale: finite and > 0, since a negative or infinite stiffness is no tissue).
+  read_section_keys(r, "human", config);
   r.done();
   const bool given = !sex.empty() || stature > 0.0 || mass > 0.0;
   if (given && named && human.is_paper_ragdoll())
@@ -243,8 +222,9 @@ void read_human(Reader r, HumanConfig& human, const SceneConfig& scene) {
     r.fail(named ? "preset" : "sex", "a generated body and scene.model (an MJCF file of its own) exclude each other");
 }
 
-void read_scene(Reader r, SceneConfig& scene, const std::string& config_file) {
-  r.read("model", scene.model);
+void read_scene(Reader r, Config& config, const std::string& config_file) {
+  SceneConfig& scene = config.scene;
+  read_section_keys(r, "scene", config);
   // A NUL would end the path early for the operating system (and MuJoCo).
   if (scene.model.find('\0') != std::string::npos) r.fail("model", "the path contains a NUL character");
   if (!scene.model.empty() && !std::filesystem::path(scene.model).is_absolute()) {
@@ -263,9 +243,6 @@ void read_scene(Reader r, SceneConfig& scene, const std::string& config_file) {
     if (!std::filesystem::exists(status)) r.fail("model", "no such file: " + scene.model);
     if (!std::filesystem::is_regular_file(status)) r.fail("model", "not a file: " + scene.model);
   }
-  r.read("timestep", scene.timestep, Range{1e-5, 0.01});
-  r.read("paddle_hinge_damping", scene.paddle_hinge_damping, Range::non_negative());
-  r.read("noslip_iterations", scene.noslip_iterations, -1, 1000);
   r.done();
 }
 
@@ -276,27 +253,18 @@ void read_pair(Reader& r, const std::string& key, std::pair<double, double>& val
   value = {v[0], v[1]};
 }
 
-void read_controller(Reader r, ControllerConfig& c, const sim::LimbDescription& limb) {
-  r.read_choice("type", c.type, mpc::controller_names());
-  r.read("rate_hz", c.rate_hz, Range{0.1, 1000.0});
+void read_controller(Reader r, Config& config, const sim::LimbDescription& limb) {
+  ControllerConfig& c = config.controller;
+  // type, rate_hz, solver, soft_mode, geometric_stiffness, settle, infeasible_streak
+  read_section_keys(r, "controller", config);
   Reader w = r.map("weights");
-  w.read("alpha", c.mpc.weights.alpha, Range::non_negative());
-  w.read("beta", c.mpc.weights.beta, Range::non_negative());
-  w.read("gamma", c.mpc.weights.gamma, Range::non_negative());
+  read_section_keys(w, "controller.weights", config);
   w.done();
   Reader l = r.map("limits");
   for (int k = 0; k < limb.link_count(); ++k) read_pair(l, limb.links[k].joint_name, c.mpc.limits.joint[k]);
-  l.read("step", c.mpc.limits.step, Range::positive());
-  l.read("mu", c.mpc.limits.mu, Range::non_negative());
-  l.read("f_break", c.mpc.limits.f_break, Range::non_negative());
-  l.read("f_discomfort", c.mpc.limits.f_discomfort, Range::positive());
+  read_section_keys(l, "controller.limits", config);
   if (c.mpc.limits.f_break >= c.mpc.limits.f_discomfort) l.fail("f_break", "must be below f_discomfort");
   l.done();
-  std::string backend = qp::to_string(c.mpc.backend);
-  r.read_choice("solver", backend, {"active_set", "nlopt"});
-  c.mpc.backend = qp::parse_backend(backend);
-  r.read("soft_mode", c.mpc.soft_mode);
-  r.read("geometric_stiffness", c.mpc.geometric_stiffness);
   // The key velocity_mpc's gain had before controllers had options of their
   // own: every resolved config still carries it at 3 (config_dump.cpp), so
   // that the ids of results from before stay as they were; it means nothing.
@@ -311,8 +279,6 @@ void read_controller(Reader r, ControllerConfig& c, const sim::LimbDescription& 
   } else {
     r.raw("velocity_gain");
   }
-  r.read("infeasible_streak", c.infeasible_streak, 1, 1000000);
-  r.read_choice("settle", c.settle, mpc::controller_names());
   // Each controller's options, in the section named after it; a section of
   // a controller the config does not use is refused (its options would
   // change nothing, and a reader of the file would think they did).
@@ -342,29 +308,21 @@ void read_controller(Reader r, ControllerConfig& c, const sim::LimbDescription& 
   r.done();
 }
 
-void read_protocol(Reader r, ProtocolConfig& p, bool check_movement, int joints) {
+void read_protocol(Reader r, Config& config, bool check_movement, int joints) {
+  ProtocolConfig& p = config.protocol;
   // One absolute angle per link of the limb.
   r.read("start", p.start, joints, Range{-3.2, 3.2});
   r.read("goal", p.goal, joints, Range{-3.2, 3.2});
-  r.read("q_step", p.trajectory.q_step, Range{1e-4, 1.0});
-  r.read("q_thresh", p.trajectory.q_thresh, Range::positive());
-  r.read("q_thresh_goal", p.trajectory.q_thresh_goal, Range::positive());
-  r.read("hold_time", p.hold_time, Range::non_negative());
-  r.read("settle_time", p.settle_time, Range::non_negative());
-  r.read("speed", p.speed, Range::positive());
-  r.read("cap_factor", p.cap_factor, Range{1.0, 100.0});
-  r.read_choice("path", p.path, {"straight", "planned"});
-  r.read("clearance_margin", p.clearance_margin, Range{0.0, 0.2});
-  r.read("skip_unreachable", p.skip_unreachable);
+  read_section_keys(r, "protocol", config);
   r.done();
   // A config that is one trial must move the leg (T would be 0); the base
   // of a sweep, a file laid over another or a stored trial need not.
   if (check_movement && !movement_problem(p).empty()) r.fail("goal", movement_problem(p));
 }
 
-void read_sensing(Reader r, SensingConfig& s, int joints, int force_components) {
-  r.read("angle_noise", s.angle_noise, Range::non_negative());
-  r.read("force_noise", s.force_noise, Range::non_negative());
+void read_sensing(Reader r, Config& config, int joints, int force_components) {
+  SensingConfig& s = config.sensing;
+  read_section_keys(r, "sensing", config);
   // A bias list is empty (none) or has one entry per angle / force component.
   auto read_bias = [&r](const char* key, int size, double limit, auto& out) {
     std::vector<double> v;
@@ -375,27 +333,18 @@ void read_sensing(Reader r, SensingConfig& s, int joints, int force_components) 
   };
   read_bias("angle_bias", joints, 1.0, s.angle_bias);
   read_bias("force_bias", force_components, 1000.0, s.force_bias);
-  r.read("latency", s.latency, Range{0.0, 10.0});
-  r.read("force_filter_hz", s.force_filter_hz, Range::non_negative());
-  std::string filter = sim::to_string(s.angle_filter);
-  r.read_choice("angle_filter", filter, {"none", "lowpass", "kalman"});
-  sim::parse_angle_filter(filter, s.angle_filter);
-  r.read("angle_filter_hz", s.angle_filter_hz, Range{1e-3, 1e4});
-  r.read("kalman_process_noise", s.kalman_process_noise, Range{1e-9, 100.0});
-  int seed = static_cast<int>(s.seed);
-  r.read("seed", seed, 0, std::numeric_limits<int>::max());
-  s.seed = static_cast<std::uint64_t>(seed);
   r.done();
 }
 
-void read_metrics(Reader r, MetricsConfig& m) {
-  r.read("max_slip", m.max_slip, Range::positive());
-  r.read("lost_contact_time", m.lost_contact_time, Range::positive());
+void read_metrics(Reader r, Config& config) {
+  read_section_keys(r, "metrics", config);
   r.done();
 }
 
-void read_output(Reader r, OutputConfig& o, const SceneConfig& scene) {
-  r.read("trace_hz", o.trace_hz, Range::non_negative());
+void read_output(Reader r, Config& config) {
+  const OutputConfig& o = config.output;
+  const SceneConfig& scene = config.scene;
+  read_section_keys(r, "output", config);
   const double physics_hz = 1.0 / scene.timestep;
   // A row per physics step at most: a faster trace would repeat rows.
   if (o.trace_hz > physics_hz * (1.0 + 1e-9))
@@ -457,15 +406,15 @@ Config read_config(const YAML::Node& root, const std::string& name, bool check_m
     config.controller.mpc.limits.joint = d.joint_limits;
   }
   const sim::LimbDescription& described = limb_description(config);
-  read_scene(top.map("scene"), config.scene, name);
-  read_controller(top.map("controller"), config.controller, described);
+  read_scene(top.map("scene"), config, name);
+  read_controller(top.map("controller"), config, described);
   // Bias lists have one entry per angle and per force component (x, z per paddle).
-  read_sensing(top.map("sensing"), config.sensing, described.link_count(), 2 * described.paddle_count());
-  read_protocol(top.map("protocol"), config.protocol, check_movement, described.link_count());
-  read_metrics(top.map("metrics"), config.metrics);
-  read_output(top.map("output"), config.output, config.scene);
+  read_sensing(top.map("sensing"), config, described.link_count(), 2 * described.paddle_count());
+  read_protocol(top.map("protocol"), config, check_movement, described.link_count());
+  read_metrics(top.map("metrics"), config);
+  read_output(top.map("output"), config);
   top.raw("sweep");  // expanded by experiment/sweep, not part of one trial's config
-  read_human(top.map("human"), config.human, config.scene);
+  read_human(top.map("human"), config);
   if (!config.human.is_paper_ragdoll() && described.generated.empty())
     Reader(root["human"], name, "human")
         .fail(root["human"]["preset"] ? "preset" : "sex",
@@ -474,15 +423,15 @@ Config read_config(const YAML::Node& root, const std::string& name, bool check_m
   if (limb_map && limb_section.has("links") && top.has("leg") && root["leg"]["links"])
     limb_section.fail("links", "the links are given twice (leg.links too); keep one");
   if (limb_map) {
-    read_leg(limb_section, config.leg, config.human, described);
+    read_leg(limb_section, config, described);
     top.raw("leg");
-    if (top.has("leg")) read_leg(top.map("leg"), config.leg, config.human, described, /*keep=*/true);
+    if (top.has("leg")) read_leg(top.map("leg"), config, described, /*again=*/true);
   } else {
-    read_leg(top.map("leg"), config.leg, config.human, described);
+    read_leg(top.map("leg"), config, described);
   }
   read_paddles(top, config.leg, described, config.paddles);
   check_paddle_stability(root, name, config);
-  read_model(top.map("model"), config.model, config.human, config.leg);
+  read_model(top.map("model"), config);
   top.done();
   // Tissue has figures for the links the publications measured.
   if (config.human.tissue != TissueState::none)

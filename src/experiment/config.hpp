@@ -1,5 +1,6 @@
 // The limbmpc configuration: every setting a run depends on, with the paper's
-// values as defaults. See configs/README.md for the schema.
+// values as defaults. Each key is described once in experiment/config_schema.cpp
+// (configs/README.md holds its table).
 #pragma once
 
 #include <yaml-cpp/yaml.h>

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "common/yaml_reader.hpp"
+#include "sim/limb_fields.hpp"
 #include "sim/mujoco_errors.hpp"
 #include "sim/scene.hpp"
 
@@ -32,11 +33,9 @@ void read_link(Reader r, LinkDescription& link) {
   r.read("limits", limits, 2, Range{-10.0, 10.0});
   r.read("scene_length", link.scene_length, Range::positive());
   Reader n = r.map("nominal");
-  n.read("length", link.nominal.length, Range::positive());
-  n.read("mass", link.nominal.mass, Range::positive());
-  n.read("com_fraction", link.nominal.com_fraction, Range::closed(0.0, 1.0));
-  n.read("radius", link.nominal.radius, Range::non_negative());
-  n.read("reach", link.nominal.reach, Range::non_negative());
+  // The link's name is its own key, not the nominal block's.
+  static const std::vector<schema::Field<limb::LinkParams>> fields = link_fields();
+  schema::read_fields(n, fields, link.nominal, {"name"});
   n.done();
   r.done();
   for (const char* key : {"name", "body", "joint", "joint_name"})
@@ -51,13 +50,8 @@ void read_link(Reader r, LinkDescription& link) {
 
 void read_paddle(Reader r, const LimbDescription& limb, PaddleDescription& p) {
   r.read("body", p.body);
-  r.read("link", p.link);
-  r.read("label", p.label);
-  r.read("distance", p.distance, Range::non_negative());
-  r.read("stiffness", p.stiffness, Range::positive());
-  r.read("damping", p.damping, Range::non_negative());
-  r.read("radius", p.radius, Range::non_negative());
-  r.read("pitch_stiffness", p.pitch_stiffness, Range::closed(0.0, 1000.0));
+  static const std::vector<schema::Field<PaddleDescription>> fields = paddle_fields<PaddleDescription>();
+  schema::read_fields(r, fields, p);
   r.done();
   for (const char* key : {"body", "link", "distance"})
     if (!r.has(key)) r.fail(key, "is required");
