@@ -35,7 +35,7 @@
 #include "qp/nlopt_solver.hpp"
 #include "support/qp_generators.hpp"
 #include "support/reference_qp.hpp"
-#include "experiment/trial.hpp"
+#include "experiment/protocol/trial.hpp"
 
 namespace {
 

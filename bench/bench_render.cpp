@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "experiment/replay.hpp"
+#include "experiment/protocol/replay.hpp"
 #include "sim/render_frames.hpp"
 
 using namespace limbmpc;

@@ -35,9 +35,9 @@
 #include <vector>
 
 #include "common/version.hpp"
-#include "experiment/placement.hpp"
-#include "experiment/step_monitor.hpp"
-#include "experiment/tissue.hpp"
+#include "experiment/protocol/placement.hpp"
+#include "experiment/protocol/step_monitor.hpp"
+#include "experiment/config/tissue.hpp"
 #include "sim/tissue_scene.hpp"
 #include "sim/sensing.hpp"
 #include "sim/world.hpp"

@@ -44,7 +44,7 @@ target_compile_definitions(limbmpc_sim PRIVATE LIMBMPC_MODELS_DIR="${CMAKE_SOURC
 # same target compile on their own, outside the unity batches.
 # (clearance.cpp and world.cpp: forward_call; runner.cpp and run_folder.cpp:
 # host_name; cmd_view.cpp and cmd_filmstrip.cpp: kInterval, which differ.)
-set_source_files_properties(sim/clearance.cpp experiment/runner.cpp cli/cmd_view.cpp
+set_source_files_properties(sim/clearance.cpp experiment/sweep/runner.cpp cli/cmd_view.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Rendering apart (EGL off-screen, GLFW windows, libpng; ffmpeg as a child
@@ -54,12 +54,19 @@ limbmpc_library(limbmpc_render
           sim/render_video.cpp sim/playback.cpp sim/render_viewer.cpp
   DEPS limbmpc_sim limbmpc_common PNG::PNG EGL::EGL glfw)
 
+# experiment/ in three parts: the config (keys, bodies, tissue, scene
+# source), the protocol of one trial (world, placement, holds, paths,
+# metrics, records, replay) and the sweep (expansion, run folder, manifest,
+# runner, reports).
 limbmpc_library(limbmpc_experiment
-  SOURCES experiment/config.cpp experiment/config_schema.cpp experiment/config_dump.cpp experiment/human.cpp experiment/scene_source.cpp
-          experiment/world_setup.cpp experiment/placement.cpp experiment/hold.cpp experiment/path_planner.cpp
-          experiment/trial.cpp experiment/step_monitor.cpp experiment/metrics.cpp experiment/trial_output.cpp experiment/sweep.cpp
-          experiment/manifest.cpp experiment/run_folder.cpp experiment/progress.cpp experiment/runner.cpp
-          experiment/report.cpp experiment/replay.cpp experiment/model_report.cpp experiment/tissue.cpp
+  SOURCES experiment/config/config.cpp experiment/config/config_schema.cpp experiment/config/config_dump.cpp
+          experiment/config/human.cpp experiment/config/tissue.cpp experiment/config/scene_source.cpp
+          experiment/protocol/world_setup.cpp experiment/protocol/placement.cpp experiment/protocol/hold.cpp
+          experiment/protocol/path_planner.cpp experiment/protocol/trial.cpp experiment/protocol/step_monitor.cpp
+          experiment/protocol/metrics.cpp experiment/protocol/trial_output.cpp experiment/protocol/replay.cpp
+          experiment/protocol/model_report.cpp
+          experiment/sweep/sweep.cpp experiment/sweep/manifest.cpp experiment/sweep/run_folder.cpp
+          experiment/sweep/progress.cpp experiment/sweep/runner.cpp experiment/sweep/report.cpp
   DEPS limbmpc_limb limbmpc_common limbmpc_sim limbmpc_mpc)
 
 # QP files (YAML and JSON), a library of its own so that tests and fuzzers can call it.

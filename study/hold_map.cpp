@@ -40,9 +40,9 @@
 #include <string>
 #include <vector>
 
-#include "experiment/config.hpp"
-#include "experiment/placement.hpp"
-#include "experiment/world_setup.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/protocol/placement.hpp"
+#include "experiment/protocol/world_setup.hpp"
 #include "limb/equilibrium.hpp"
 #include "limb/limb_model.hpp"
 #include "limb/linearisation.hpp"

@@ -10,8 +10,8 @@
 #include "bindings.hpp"
 #include "common/json.hpp"
 #include "common/yaml_reader.hpp"
-#include "experiment/config_dump.hpp"
-#include "experiment/model_report.hpp"
+#include "experiment/config/config_dump.hpp"
+#include "experiment/protocol/model_report.hpp"
 #include "py_config.hpp"
 
 namespace py = pybind11;

@@ -3,7 +3,7 @@
 // Each control step takes the GIL (the trial runs without it), calls the
 // instance's step(state, dq_des) and checks what comes back; an exception
 // or a wrong answer becomes a failed trial naming the controller and the
-// step (experiment/trial.cpp), never a crash.
+// step (experiment/protocol/trial.cpp), never a crash.
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>

@@ -18,9 +18,9 @@
 
 #include "bindings.hpp"
 #include "common/number_format.hpp"
-#include "experiment/replay.hpp"
-#include "experiment/scene_source.hpp"
-#include "experiment/trial.hpp"
+#include "experiment/protocol/replay.hpp"
+#include "experiment/config/scene_source.hpp"
+#include "experiment/protocol/trial.hpp"
 #include "limb/limb_model.hpp"
 #include "mpc/limb_controller.hpp"
 #include "py_config.hpp"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/json.hpp"
-#include "experiment/config.hpp"
+#include "experiment/config/config.hpp"
 
 namespace limbmpc::python {
 

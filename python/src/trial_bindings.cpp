@@ -8,11 +8,11 @@
 #include <filesystem>
 
 #include "bindings.hpp"
-#include "experiment/run_folder.hpp"
-#include "experiment/runner.hpp"
-#include "experiment/scene_source.hpp"
-#include "experiment/trial.hpp"
-#include "experiment/trial_output.hpp"
+#include "experiment/sweep/run_folder.hpp"
+#include "experiment/sweep/runner.hpp"
+#include "experiment/config/scene_source.hpp"
+#include "experiment/protocol/trial.hpp"
+#include "experiment/protocol/trial_output.hpp"
 #include "py_config.hpp"
 
 namespace py = pybind11;

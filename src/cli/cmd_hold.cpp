@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "experiment/scene_source.hpp"
+#include "experiment/config/scene_source.hpp"
 #include "common/json.hpp"
-#include "experiment/hold.hpp"
+#include "experiment/protocol/hold.hpp"
 
 namespace limbmpc::cli {
 namespace {

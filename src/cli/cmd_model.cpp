@@ -6,12 +6,12 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "experiment/scene_source.hpp"
+#include "experiment/config/scene_source.hpp"
 #include "common/json.hpp"
-#include "experiment/config.hpp"
-#include "experiment/model_report.hpp"
-#include "experiment/placement.hpp"
-#include "experiment/world_setup.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/protocol/model_report.hpp"
+#include "experiment/protocol/placement.hpp"
+#include "experiment/protocol/world_setup.hpp"
 #include "limb/equilibrium.hpp"
 #include "limb/linearisation.hpp"
 

@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "experiment/scene_source.hpp"
-#include "experiment/placement.hpp"
-#include "experiment/world_setup.hpp"
+#include "experiment/config/scene_source.hpp"
+#include "experiment/protocol/placement.hpp"
+#include "experiment/protocol/world_setup.hpp"
 #include "sim/render.hpp"
 
 namespace limbmpc::cli {

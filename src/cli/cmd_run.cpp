@@ -4,10 +4,10 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "experiment/config.hpp"
-#include "experiment/report.hpp"
-#include "experiment/run_folder.hpp"
-#include "experiment/runner.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/sweep/report.hpp"
+#include "experiment/sweep/run_folder.hpp"
+#include "experiment/sweep/runner.hpp"
 
 namespace limbmpc::cli {
 namespace {

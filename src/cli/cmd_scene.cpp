@@ -5,7 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "common/atomic_file.hpp"
-#include "experiment/scene_source.hpp"
+#include "experiment/config/scene_source.hpp"
 
 namespace limbmpc::cli {
 namespace {

@@ -1,14 +1,14 @@
 // limbmpc schema: the settings described once in code, as the Markdown key
 // tables configs/README.md holds (test Schema.TheReadmesTableIsTheGeneratedOne
 // fails when a committed table is stale): the config's keys
-// (experiment/config_schema.cpp) and every controller's own options
+// (experiment/config/config_schema.cpp) and every controller's own options
 // (controller.<name>.<option>, from their declarations).
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "common/schema.hpp"
-#include "experiment/config_schema.hpp"
+#include "experiment/config/config_schema.hpp"
 #include "mpc/limb_controller.hpp"
 
 namespace limbmpc::cli {

@@ -11,12 +11,12 @@
 #include "cli/commands.hpp"
 #include "cli/trial_frames.hpp"
 #include "common/atomic_file.hpp"
-#include "experiment/scene_source.hpp"
-#include "experiment/config_dump.hpp"
-#include "experiment/replay.hpp"
-#include "experiment/run_folder.hpp"
-#include "experiment/trial.hpp"
-#include "experiment/trial_output.hpp"
+#include "experiment/config/scene_source.hpp"
+#include "experiment/config/config_dump.hpp"
+#include "experiment/protocol/replay.hpp"
+#include "experiment/sweep/run_folder.hpp"
+#include "experiment/protocol/trial.hpp"
+#include "experiment/protocol/trial_output.hpp"
 #include "sim/render_video.hpp"
 
 namespace limbmpc::cli {

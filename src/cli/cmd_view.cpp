@@ -6,7 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/trial_frames.hpp"
-#include "experiment/scene_source.hpp"
+#include "experiment/config/scene_source.hpp"
 #include "sim/render_viewer.hpp"
 
 namespace limbmpc::cli {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/replay.hpp"
+#include "experiment/protocol/replay.hpp"
 #include "sim/render_scene.hpp"
 
 namespace limbmpc::cli {

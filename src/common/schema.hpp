@@ -3,7 +3,7 @@
 // yaml::Reader, so errors name file:line:col and the dotted key), writes it
 // back as the resolved config does, and makes its row of a key table. A
 // controller's options (mpc/limb_controller.hpp) are settings of this kind;
-// so are the config's own keys that experiment/config_schema.cpp lists.
+// so are the config's own keys that experiment/config/config_schema.cpp lists.
 #pragma once
 
 #include <functional>

@@ -1,7 +1,7 @@
 // The keys of a paddle and of a link, described once (name, type, range,
 // one line of doc): a limb file's paddles and nominal links
 // (sim/limb_description.cpp) and a config's paddles[] and leg.links[]
-// (experiment/config_schema.cpp) are read, validated, written and tabled
+// (experiment/config/config_schema.cpp) are read, validated, written and tabled
 // from these.
 #pragma once
 

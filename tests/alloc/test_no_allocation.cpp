@@ -4,10 +4,10 @@
 #include <random>
 #include <vector>
 
-#include "experiment/placement.hpp"
-#include "experiment/config.hpp"
-#include "experiment/scene_source.hpp"
-#include "experiment/world_setup.hpp"
+#include "experiment/protocol/placement.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/config/scene_source.hpp"
+#include "experiment/protocol/world_setup.hpp"
 #include "limb/equilibrium.hpp"
 #include "limb/linearisation.hpp"
 #include "mpc/horizon_mpc.hpp"
@@ -245,7 +245,7 @@ TEST(NoAllocation, TheOneKilohertzLoopAndTheModelOfTheThreePaddleAndThreeLinkLeg
 }  // namespace
 }  // namespace limbmpc
 
-#include "experiment/step_monitor.hpp"
+#include "experiment/protocol/step_monitor.hpp"
 
 namespace limbmpc {
 namespace {

@@ -3,7 +3,7 @@
 
 #include "common/json.hpp"
 
-#include "experiment/config.hpp"
+#include "experiment/config/config.hpp"
 #include "limb/linearisation.hpp"
 #include "support/run_command.hpp"
 

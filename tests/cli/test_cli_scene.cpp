@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "common/json.hpp"
-#include "experiment/config.hpp"
-#include "experiment/scene_source.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/config/scene_source.hpp"
 #include "limb/limb_model.hpp"
 #include "support/run_command.hpp"
 

@@ -4,12 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "common/yaml_reader.hpp"
-#include "experiment/config.hpp"
-#include "experiment/config_dump.hpp"
-#include "experiment/scene_source.hpp"
-#include "experiment/sweep.hpp"
-#include "experiment/trial.hpp"
-#include "experiment/trial_output.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/config/config_dump.hpp"
+#include "experiment/config/scene_source.hpp"
+#include "experiment/sweep/sweep.hpp"
+#include "experiment/protocol/trial.hpp"
+#include "experiment/protocol/trial_output.hpp"
 #include "support/run_command.hpp"
 
 namespace limbmpc::experiment {

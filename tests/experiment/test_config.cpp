@@ -7,7 +7,7 @@
 #include <string>
 
 #include "common/yaml_reader.hpp"
-#include "experiment/config.hpp"
+#include "experiment/config/config.hpp"
 
 namespace limbmpc::experiment {
 namespace {
@@ -111,7 +111,7 @@ TEST(Config, MissingFileIsAConfigError) {
 }  // namespace
 }  // namespace limbmpc::experiment
 
-#include "experiment/config_dump.hpp"
+#include "experiment/config/config_dump.hpp"
 
 namespace limbmpc::experiment {
 namespace {

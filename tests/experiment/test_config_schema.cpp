@@ -1,4 +1,4 @@
-// The config schema (experiment/config_schema.cpp) is what the reader reads,
+// The config schema (experiment/config/config_schema.cpp) is what the reader reads,
 // validates and writes: every scalar key it describes, set to another valid
 // value, is read into the Config, written to config.yaml and read back; a
 // value outside its described range is refused naming the key.
@@ -9,9 +9,9 @@
 #include <string>
 
 #include "common/yaml_reader.hpp"
-#include "experiment/config.hpp"
-#include "experiment/config_dump.hpp"
-#include "experiment/config_schema.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/config/config_dump.hpp"
+#include "experiment/config/config_schema.hpp"
 
 namespace limbmpc::experiment {
 namespace {

@@ -7,11 +7,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "experiment/config.hpp"
-#include "experiment/config_dump.hpp"
-#include "experiment/human.hpp"
-#include "experiment/scene_source.hpp"
-#include "experiment/sweep.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/config/config_dump.hpp"
+#include "experiment/config/human.hpp"
+#include "experiment/config/scene_source.hpp"
+#include "experiment/sweep/sweep.hpp"
 #include "limb/anthropometry.hpp"
 
 namespace limbmpc::experiment {

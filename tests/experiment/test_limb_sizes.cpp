@@ -8,10 +8,10 @@
 #include <sstream>
 #include <string>
 
-#include "experiment/config.hpp"
-#include "experiment/scene_source.hpp"
-#include "experiment/trial.hpp"
-#include "experiment/trial_output.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/config/scene_source.hpp"
+#include "experiment/protocol/trial.hpp"
+#include "experiment/protocol/trial_output.hpp"
 
 namespace limbmpc::experiment {
 namespace limb_sizes_test {

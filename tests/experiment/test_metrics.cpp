@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "experiment/metrics.hpp"
+#include "experiment/protocol/metrics.hpp"
 
 namespace limbmpc::experiment {
 namespace {

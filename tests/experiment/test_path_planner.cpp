@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "experiment/path_planner.hpp"
+#include "experiment/protocol/path_planner.hpp"
 #include "sim/clearance.hpp"
 
 namespace limbmpc::experiment {

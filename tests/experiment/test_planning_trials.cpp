@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "experiment/trial.hpp"
+#include "experiment/protocol/trial.hpp"
 
 namespace limbmpc::experiment::planning_tests {
 namespace {

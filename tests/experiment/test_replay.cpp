@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "experiment/config_dump.hpp"
-#include "experiment/replay.hpp"
-#include "experiment/trial_output.hpp"
+#include "experiment/config/config_dump.hpp"
+#include "experiment/protocol/replay.hpp"
+#include "experiment/protocol/trial_output.hpp"
 #include "support/run_command.hpp"
 
 namespace limbmpc::experiment {

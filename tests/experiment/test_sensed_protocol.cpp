@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "experiment/trial.hpp"
+#include "experiment/protocol/trial.hpp"
 
 namespace limbmpc::experiment {
 namespace {

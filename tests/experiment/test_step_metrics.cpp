@@ -6,10 +6,10 @@
 #include <cmath>
 #include <limits>
 
-#include "experiment/metrics.hpp"
-#include "experiment/step_monitor.hpp"
-#include "experiment/trial.hpp"
-#include "experiment/trial_output.hpp"
+#include "experiment/protocol/metrics.hpp"
+#include "experiment/protocol/step_monitor.hpp"
+#include "experiment/protocol/trial.hpp"
+#include "experiment/protocol/trial_output.hpp"
 #include "support/run_command.hpp"
 
 namespace limbmpc::experiment {

@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "common/yaml_reader.hpp"
-#include "experiment/sweep.hpp"
+#include "experiment/sweep/sweep.hpp"
 #include "support/run_command.hpp"
 
 namespace limbmpc::experiment {

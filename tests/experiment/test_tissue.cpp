@@ -6,12 +6,12 @@
 
 #include <cmath>
 
-#include "experiment/config.hpp"
-#include "experiment/placement.hpp"
-#include "experiment/scene_source.hpp"
-#include "experiment/tissue.hpp"
-#include "experiment/trial.hpp"
-#include "experiment/world_setup.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/protocol/placement.hpp"
+#include "experiment/config/scene_source.hpp"
+#include "experiment/config/tissue.hpp"
+#include "experiment/protocol/trial.hpp"
+#include "experiment/protocol/world_setup.hpp"
 #include "sim/world.hpp"
 
 namespace limbmpc::experiment {

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "experiment/metrics.hpp"
-#include "experiment/trial.hpp"
-#include "experiment/trial_output.hpp"
+#include "experiment/protocol/metrics.hpp"
+#include "experiment/protocol/trial.hpp"
+#include "experiment/protocol/trial_output.hpp"
 #include "support/run_command.hpp"
 
 namespace limbmpc::mpc {

@@ -9,9 +9,9 @@
 
 #include "cli/qp_file.hpp"
 #include "common/yaml_reader.hpp"
-#include "experiment/config.hpp"
-#include "experiment/config_dump.hpp"
-#include "experiment/sweep.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/config/config_dump.hpp"
+#include "experiment/sweep/sweep.hpp"
 
 namespace limbmpc::fuzz {
 namespace {

@@ -7,12 +7,12 @@
 #include <string>
 #include <tuple>
 
-#include "experiment/config.hpp"
-#include "experiment/hold.hpp"
-#include "experiment/human.hpp"
-#include "experiment/placement.hpp"
-#include "experiment/scene_source.hpp"
-#include "experiment/world_setup.hpp"
+#include "experiment/config/config.hpp"
+#include "experiment/protocol/hold.hpp"
+#include "experiment/config/human.hpp"
+#include "experiment/protocol/placement.hpp"
+#include "experiment/config/scene_source.hpp"
+#include "experiment/protocol/world_setup.hpp"
 #include "limb/anthropometry.hpp"
 #include "sim/human_scene.hpp"
 #include "sim/world.hpp"

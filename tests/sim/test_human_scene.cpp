@@ -8,7 +8,7 @@
 #include <map>
 #include <string>
 
-#include "experiment/placement.hpp"
+#include "experiment/protocol/placement.hpp"
 #include "limb/anthropometry.hpp"
 #include "limb/limb_model.hpp"
 #include "limb/planar_leg_passive.hpp"

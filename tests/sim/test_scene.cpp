@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "experiment/placement.hpp"
+#include "experiment/protocol/placement.hpp"
 #include "sim/world.hpp"
 
 namespace limbmpc::sim {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "experiment/placement.hpp"
+#include "experiment/protocol/placement.hpp"
 #include "limb/equilibrium.hpp"
 #include "sim/mujoco_errors.hpp"
 #include "sim/world.hpp"
