@@ -4,6 +4,7 @@ back as NaN ("no value") here."""
 import csv
 import json
 import math
+import os
 
 
 def num(value):
@@ -27,3 +28,16 @@ def fmt(x, digits):
     """Fixed-point text, or '-' for no value."""
     x = num(x) if not isinstance(x, float) else x
     return "-" if math.isnan(x) else f"{x:.{digits}f}"
+
+
+def shown_path(path):
+    """A study's folder as its report names it, results/<study>/..., wherever
+    the run wrote it (LIMBMPC_RESULTS_DIR, as scripts/check_results.sh sets),
+    so that a report made in a scratch folder reads as the committed one."""
+    p = os.path.abspath(path)
+    for root in (os.environ.get("LIMBMPC_RESULTS_DIR"), os.path.join(os.getcwd(), "results")):
+        if root:
+            root = os.path.abspath(root)
+            if p == root or p.startswith(root + os.sep):
+                return os.path.join("results", os.path.relpath(p, root))
+    return path

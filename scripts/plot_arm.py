@@ -20,7 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-from limbmpc_files import fmt, num, read_csv, read_json  # noqa: E402
+from limbmpc_files import fmt, num, read_csv, read_json, shown_path  # noqa: E402
 from plot_goal_map import outcome  # noqa: E402  (one word per trial, as the leg's maps)
 
 GROUPS = ["paper", "f_break1", "beyond"]
@@ -106,7 +106,7 @@ def main(out):
 
     words = ["held", "success", "failure", "unreachable"]
     lines = ["# The arm's goal map", "",
-             f"From `{out}/goal_map/summary.csv` and `{out}/holds/` (scripts/plot_arm.py). Outcomes as for the leg",
+             f"From `{shown_path(out)}/goal_map/summary.csv` and `{shown_path(out)}/holds/` (scripts/plot_arm.py). Outcomes as for the leg",
              "(held: success and the 5 s hold at the goal completed). f_n: the normal force each paddle must press",
              "with to hold the arm still at the goal, from the static balance of the arm MuJoCo simulates (the",
              "placement `limbmpc hold` makes; negative: the paddle would have to pull). The paper's QP keeps every",
@@ -161,7 +161,7 @@ def main(out):
     table = read_csv(os.path.join(out, "table1", "table.csv"))
     trials = read_csv(os.path.join(out, "table1", "summary.csv"))
     t = ["# Table I on the arm", "",
-         f"`limbmpc report`'s table ({out}/table1/table.csv): means ± sample SD over each goal's successful trials;",
+         f"`limbmpc report`'s table ({shown_path(out)}/table1/table.csv): means ± sample SD over each goal's successful trials;",
          "Success and Held count over all its trials, failures included.", "",
          "| Goal | Success | Held (goal, start) | Mean Slip (cm) | Mean Linear Fit (R²) | Mean Max Force (N) | Max Max Force (N) |",
          "|---|---|---|---|---|---|---|"]

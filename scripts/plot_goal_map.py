@@ -16,7 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from limbmpc_files import read_csv  # noqa: E402
+from limbmpc_files import read_csv, shown_path  # noqa: E402
 from plot_fig4 import draw, ran  # noqa: E402
 
 
@@ -63,7 +63,7 @@ def main(folder, prefix, *groups):
 
     words = ["held", "success", "failure", "unreachable"]
     lines = ["# Goal map: " + " vs ".join(groups), "",
-             f"From `{folder}/summary.csv` (scripts/plot_goal_map.py). held: success and the 5 s hold at the goal",
+             f"From `{shown_path(folder)}/summary.csv` (scripts/plot_goal_map.py). held: success and the 5 s hold at the goal",
              "completed; success: reached, lowered and back at the start, but the hold at the goal did not complete;",
              "failure: it ran and met a paper failure criterion; unreachable: the goal pose puts the leg into the platform",
              "and the trial was not run (protocol.skip_unreachable). Counts are over every goal of the group.", "",

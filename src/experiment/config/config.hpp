@@ -25,7 +25,7 @@ namespace limbmpc::experiment {
 // human's nominal leg (nominal_leg(human)); leg.links in a config replaces it.
 struct LegConfig {
   double gravity = 9.81;
-  std::vector<limb::LinkParams> links = limb::paper_leg().links;
+  std::vector<limb::LinkParams> links = nominal_links(HumanConfig{}, sim::right_leg());  // the limb file's
   // Whether the config gave `links` (else they are the person's nominal leg).
   // Not part of a trial's identity: a resolved sweep config leaves derived
   // links out, so that options that change the person change the leg too.
@@ -93,8 +93,10 @@ struct ControllerConfig {
 
 // The trial protocol (Sec. IV-B, IV-D, and the authors' main loop).
 struct ProtocolConfig {
-  std::vector<double> start = {0.2, -0.1};     // rad, thigh and shank from horizontal
-  std::vector<double> goal = {0.628, 0.385};   // rad: the paper's Goal 1
+  // rad, each link from horizontal; the paper's leg's start and Goal 1 (its
+  // limb file's, as every limb's are: read_config sets the config's limb's).
+  std::vector<double> start = sim::right_leg().start;
+  std::vector<double> goal = sim::right_leg().goal;
   mpc::TrajectoryParams trajectory;
   double hold_time = 5.0;      // s within q_thresh_goal that ends a movement
   double settle_time = 2.0;    // s of passive hold after the paddles are placed
@@ -132,6 +134,16 @@ struct OutputConfig {
   double trace_hz = 0.0;
 };
 
+// What a limb's config starts from when the file does not say: its paddles
+// and its start and goal poses (the leg's are the paper's; the arm's are
+// limbmpc's, configs/README.md).
+struct LimbDefaults {
+  std::vector<PaddleConfig> paddles;
+  std::vector<double> start, goal;
+  std::vector<std::pair<double, double>> joint_limits;  // the MPC's (Eq. 10), on relative angles
+};
+LimbDefaults limb_defaults(const std::string& limb);
+
 struct Config {
   // Which limb the robot moves: "right_leg" (the paper) or "right_arm"
   // (sim/limb_description.hpp). It chooses the built-in scene, the
@@ -145,8 +157,7 @@ struct Config {
   MetricsConfig metrics;
   OutputConfig output;
   LegConfig leg;
-  std::vector<PaddleConfig> paddles = {{"thigh", 0.2, 1000.0, 600.0},
-                                       {"shank", 0.198, 1000.0, 600.0}};
+  std::vector<PaddleConfig> paddles = limb_defaults(sim::right_leg().name).paddles;  // the limb file's
   ModelConfig model;
 };
 
@@ -219,15 +230,6 @@ std::string scene_path(const Config& config);
 // config that was read).
 const sim::LimbDescription& limb_description(const Config& config);
 
-// What a limb's config starts from when the file does not say: its paddles
-// and its start and goal poses (the leg's are the paper's; the arm's are
-// limbmpc's, configs/README.md).
-struct LimbDefaults {
-  std::vector<PaddleConfig> paddles;
-  std::vector<double> start, goal;
-  std::vector<std::pair<double, double>> joint_limits;  // the MPC's (Eq. 10), on relative angles
-};
-LimbDefaults limb_defaults(const std::string& limb);
 
 // The paddles' labels for records and messages (sim::paddle_labels of the
 // links the config puts them on).
