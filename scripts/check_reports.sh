@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 studies=("$@")
-[ ${#studies[@]} -eq 0 ] && studies=(paper beyond ablations robustness population population_bmi30 arm hold_study limbs)
+[ ${#studies[@]} -eq 0 ] && studies=(paper beyond ablations robustness population population_bmi30 arm hold_study limbs tissue robustness_filter)
 scratch=$(mktemp -d -t limbmpc-reports.XXXXXX)
 trap 'rm -rf "$scratch"' EXIT
 status=0

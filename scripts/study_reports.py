@@ -8,7 +8,7 @@ is not in the report.
 
 Usage: study_reports.py STUDY [FOLDER] [--out FILE]
   STUDY: paper, beyond, ablations, robustness, population, population_bmi30,
-         arm, hold_study; FOLDER: where its files are (default results/STUDY);
+         arm, hold_study, limbs, tissue, robustness_filter; FOLDER: where its files are (default results/STUDY);
   FILE: where to write the report (default FOLDER/README.md).
 Each study's script calls it last; scripts/check_reports.sh regenerates
 every report from the committed files and compares. Deterministic: the same
@@ -609,9 +609,119 @@ def limbs(folder):
     write(folder, limbs_report.report_lines(read_csv(path(folder, "trials.csv"))))
 
 
+def tissue(folder):
+    import tissue_report
+    write(folder, tissue_report.report_lines(read_csv(path(folder, "trials.csv")), wall_time(folder)))
+
+
+# ---------------------------------------------------------------- robustness_filter
+
+# Issue 22's target for the angle filter: at angle noise sigma 0.01 rad the
+# paper's controller and tracking_mpc (beyond_paper's) succeed and hold at
+# least as often as results/robustness reported with the true-angle protocol
+# (before the protocol decided on the sensed angles): the paper's 8 of 8
+# trials (2 goals x 4 seeds) succeed and 2 hold, tracking's 8 of 8 succeed.
+FILTER_TARGET_SIGMA = "angle0.01"
+FILTER_TARGET = {"paper": {"success": 8, "held": 2}, "tracking": {"success": 8, "held": 0}}
+
+
+def robustness_filter(folder):
+    rows = read_csv(path(folder, "summary.csv"))
+    L = header("The angle filter against angle noise", "robustness_filter", "scripts/robustness_filter.sh", folder, rows)
+    L += ["`scripts/robustness_filter.sh` runs `configs/robustness_filter.yaml` (into `runs/`, which git ignores; "
+          "`summary.csv` is its summary): `results/robustness`'s angle-noise conditions, exact sensing and the "
+          "0.2 s latency, with `sensing.angle_filter` `lowpass` and `kalman` at their defaults "
+          "(`docs/tissue-and-sensing.md`), for the paper's controller and `tracking_mpc` (beyond_paper's) on Goals 1 and "
+          "2, four seeds where there is noise. The protocol decides arrival and holds on the filter's estimate "
+          "(`held_goal`: the 5 s hold at the goal completed, as the robot judged it); success and every metric are "
+          "judged on the true state, and the target table gives the true angles' largest deviation from the goal "
+          "during the completed holds (`hold_goal_deviation`).", "",
+          "Per goal: trials (seeds), successes, successes whose hold at the goal completed, and the peak force as "
+          "mean ± sample SD over the successful trials.", ""]
+    filters = list(dict.fromkeys(r["filter"] for r in rows))
+    controllers = list(dict.fromkeys(r["controller"] for r in rows))
+    goals = list(dict.fromkeys(r["id"].split("-")[0] for r in rows))
+
+    def cond(r):
+        return r["sensing"].partition("_")[0]
+
+    def sel(f, c, s, g=None):
+        return [r for r in rows if r["filter"] == f and r["controller"] == c and cond(r) == s and
+                (g is None or r["id"].split("-")[0] == g)]
+    conditions = list(dict.fromkeys(cond(r) for r in rows))
+    for f in filters:
+        L += [f"## `{f}`", "",
+              "| sensing | " + " | ".join(f"{c} {g}: trials, successes, held | peak force (N)" for c in controllers
+                                        for g in goals) + " |",
+              "|---|" + "---|---|" * (len(controllers) * len(goals))]
+        for s in conditions:
+            cells = []
+            for c in controllers:
+                for g in goals:
+                    t = sel(f, c, s, g)
+                    ok = [r for r in t if true(r["success"])]
+                    cells += [f"{len(t)}, {len(ok)}, {sum(true(r['held_goal']) for r in ok)}",
+                              mean_sd([num(r["max_force"]) for r in ok], 1)]
+            L.append(f"| {s} | " + " | ".join(cells) + " |")
+        L.append("")
+    L += ["## Target", "",
+          "Issue 22: \"With the angle filter, the paper's controller and beyond_paper succeed and hold at least as often "
+          "at σ 0.01 rad as results/robustness claims today with the true-angle protocol (paper 8/8 and 2 holds; "
+          "tracking 8/8).\" Counted over both goals and the four seeds:", "",
+          "| filter | controller | successes | held | true deviation in the completed holds (rad) | target | |",
+          "|---|---|---|---|---|---|---|"]
+    verdicts = []
+    for f in filters:
+        for c in controllers:
+            t = sel(f, c, FILTER_TARGET_SIGMA)
+            ok = [r for r in t if true(r["success"])]
+            held = sum(true(r["held_goal"]) for r in ok)
+            want = FILTER_TARGET.get(c)
+            if want is None:
+                continue
+            met = len(ok) >= want["success"] and held >= want["held"]
+            verdicts.append((f, met))
+            dev = span([num(r["hold_goal_deviation"]) for r in ok if true(r["held_goal"])], 3)
+            L.append(f"| {f} | {c} | {len(ok)}/{len(t)} | {held} | {dev} | ≥ {want['success']} successes"
+                     + (f", ≥ {want['held']} held" if want["held"] else "") + f" | {'met' if met else 'not met'} |")
+    L.append("")
+    for f in filters:
+        mets = [m for g, m in verdicts if g == f]
+        L.append(f"- `{f}`: **target {'met' if mets and all(mets) else 'not met'}** for both controllers"
+                 if mets and all(mets) else f"- `{f}`: **target not met**")
+    fails = [r for r in rows if not true(r["success"])]
+    if fails:
+        L += ["", "Failures: " + "; ".join(f"`{r['id']}` ({r['failure']})" for r in fails) + "."]
+    if exists(folder, "kalman_scan.csv"):
+        scan = read_csv(path(folder, "kalman_scan.csv"))
+        L += ["", "## The Kalman filter's process noise", "",
+              "`configs/robustness_filter_kalman.yaml` (`kalman_scan.csv`): the Kalman filter at σ 0.01 rad with "
+              "`sensing.kalman_process_noise` from its default up, both controllers, both goals, four seeds. A larger "
+              "process noise gives the measurement more weight against the motion the controller's model predicts.", "",
+              "| process noise (rad/√s) | controller | successes | held | true deviation in the completed holds (rad) | "
+              "peak force (N) |", "|---|---|---|---|---|---|"]
+        for w in dict.fromkeys(r["process_noise"] for r in scan):
+            for c in dict.fromkeys(r["controller"] for r in scan):
+                t = [r for r in scan if r["process_noise"] == w and r["controller"] == c]
+                ok = [r for r in t if true(r["success"])]
+                held = [r for r in ok if true(r["held_goal"])]
+                L.append(f"| {w.lstrip('w')} | {c} | {len(ok)}/{len(t)} | {len(held)} | "
+                         f"{span([num(r['hold_goal_deviation']) for r in held], 3)} | "
+                         f"{mean_sd([num(r['max_force']) for r in ok], 1)} |")
+        reasons = Counter(r["failure"] for r in scan if not true(r["success"]))
+        if reasons:
+            L += ["", "Failures by reason: " + "; ".join(f"{k}: {v}" for k, v in sorted(reasons.items())) + "."]
+    unheld = [r for r in rows if true(r["success"]) and not true(r["held_goal"])]
+    if unheld:
+        L += ["", f"Successes whose hold at the goal did not complete ({len(unheld)}): " +
+              ", ".join(f"`{r['id']}` ({fmt(num(r['hold_goal_deviation']), 3)} rad)" for r in unheld) +
+              " (largest true deviation during the hold)."]
+    write(folder, L)
+
+
 STUDIES = {"limbs": limbs, "paper": paper, "beyond": beyond, "ablations": ablations, "robustness": robustness,
            "population": population, "population_bmi30": lambda f: population(f, "population_bmi30"),
-           "arm": arm, "hold_study": hold_study}
+           "arm": arm, "hold_study": hold_study, "tissue": tissue, "robustness_filter": robustness_filter}
 
 if __name__ == "__main__":
     args = sys.argv[1:]
