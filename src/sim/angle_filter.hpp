@@ -31,7 +31,7 @@ bool parse_angle_filter(const std::string& text, AngleFilterKind& out);
 struct AngleFilterParams {
   AngleFilterKind kind = AngleFilterKind::none;
   double cutoff_hz = 2.0;              // lowpass
-  double process_noise = 0.005;        // kalman: rad/sqrt(s), the commanded motion's error
+  double process_noise = 0.05;         // kalman: rad/sqrt(s), the commanded motion's error (docs/tissue-and-sensing.md)
   double measurement_noise = 0.0;      // kalman: rad, sigma of a sample (the stage's angle_noise)
 };
 

@@ -34,7 +34,7 @@ struct SensingParams {
   // kalman_process_noise, measurement noise angle_noise).
   AngleFilterKind angle_filter = AngleFilterKind::none;
   double angle_filter_hz = 2.0;        // Hz
-  double kalman_process_noise = 0.005; // rad/sqrt(s)
+  double kalman_process_noise = 0.05;  // rad/sqrt(s); why 0.05: docs/tissue-and-sensing.md, results/robustness_filter
 
   // False for the perfect sensing of the paper: the stage is then skipped
   // entirely, and a trial is bit for bit what it is without it.
