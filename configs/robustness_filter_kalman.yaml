@@ -2,7 +2,8 @@
 # (scripts/robustness_filter.sh, results/robustness_filter/README.md, "The
 # Kalman filter's process noise"): the paper's controller and tracking_mpc on
 # Goals 1 and 2, four seeds, sensing.angle_filter kalman with
-# sensing.kalman_process_noise from its default 0.005 up to 0.1 rad/sqrt(s).
+# sensing.kalman_process_noise from 0.005 (the default before 763b64b; now
+# 0.05) up to 0.1 rad/sqrt(s).
 # A larger process noise trusts the controller's predicted motion less (a
 # larger gain): less lag behind a model that is wrong, more noise let through.
 # 2 controllers x 5 process noises x 4 seeds x 2 goals = 80 trials.

@@ -51,7 +51,9 @@ for study in "$@"; do
   [ "$study" = population_bmi30 ] && compare_folders=$study
   for f in $compare_folders; do
     only=()
-    [ "$study" = hold_study ] && only=(--only-in-a)
+    # hold_study's check regenerates its trials only (the analytic files are
+    # study/hold_map's): the committed trials against the fresh ones.
+    [ "$study" = hold_study ] && { f=hold_study/trials; only=(--only-in-a); }
     echo "-- results/$f against the fresh run"
     if ! /usr/bin/python3 scripts/lib/compare_trees.py "results/$f" "$scratch/$f" "${only[@]}" \
         --label-a committed --label-b fresh --details 8 \

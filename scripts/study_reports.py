@@ -692,11 +692,16 @@ def robustness_filter(folder):
     fails = [r for r in rows if not true(r["success"])]
     if fails:
         L += ["", "Failures: " + "; ".join(f"`{r['id']}` ({r['failure']})" for r in fails) + "."]
+    unheld = [r for r in rows if true(r["success"]) and not true(r["held_goal"])]
+    if unheld:
+        L += ["", f"In the main sweep (`summary.csv`), successes whose hold at the goal did not complete ({len(unheld)}): " +
+              ", ".join(f"`{r['id']}` ({fmt(num(r['hold_goal_deviation']), 3)} rad)" for r in unheld) +
+              " (largest true deviation during the hold)."]
     if exists(folder, "kalman_scan.csv"):
         scan = read_csv(path(folder, "kalman_scan.csv"))
         L += ["", "## The Kalman filter's process noise", "",
               "`configs/robustness_filter_kalman.yaml` (`kalman_scan.csv`): the Kalman filter at σ 0.01 rad with "
-              "`sensing.kalman_process_noise` from its default up, both controllers, both goals, four seeds. A larger "
+              "`sensing.kalman_process_noise` from 0.005 to 0.1 rad/√s (its default is 0.05), both controllers, both goals, four seeds. A larger "
               "process noise gives the measurement more weight against the motion the controller's model predicts.", "",
               "| process noise (rad/√s) | controller | successes | held | true deviation in the completed holds (rad) | "
               "peak force (N) |", "|---|---|---|---|---|---|"]
@@ -710,12 +715,7 @@ def robustness_filter(folder):
                          f"{mean_sd([num(r['max_force']) for r in ok], 1)} |")
         reasons = Counter(r["failure"] for r in scan if not true(r["success"]))
         if reasons:
-            L += ["", "Failures by reason: " + "; ".join(f"{k}: {v}" for k, v in sorted(reasons.items())) + "."]
-    unheld = [r for r in rows if true(r["success"]) and not true(r["held_goal"])]
-    if unheld:
-        L += ["", f"Successes whose hold at the goal did not complete ({len(unheld)}): " +
-              ", ".join(f"`{r['id']}` ({fmt(num(r['hold_goal_deviation']), 3)} rad)" for r in unheld) +
-              " (largest true deviation during the hold)."]
+            L += ["", "Kalman scan (`kalman_scan.csv`), failures by reason: " + "; ".join(f"{k}: {v}" for k, v in sorted(reasons.items())) + "."]
     write(folder, L)
 
 

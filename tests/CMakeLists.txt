@@ -144,9 +144,15 @@ add_test(NAME SmokeSweep.RunsThroughLimbmpcRun
 add_test(NAME Install.BinaryFindsItsInstalledModels
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR})
 
-# configs/README.md's table of controller options is what `limbmpc schema` prints.
+# configs/README.md's two key tables (config keys, controller options) are what `limbmpc schema` prints.
 add_test(NAME Schema.TheReadmesTableIsTheGeneratedOne
          COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/schema_table.sh $<TARGET_FILE:limbmpc>)
+
+# Every committed run folder's trials keep their ids: limbmpc run --dry-run
+# on its config.yaml gives its manifest's config and sweep hashes (no trial runs).
+add_test(NAME Results.EveryCommittedTrialKeepsItsId
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/check_ids.py $<TARGET_FILE:limbmpc>
+                 ${CMAKE_SOURCE_DIR}/results)
 
 # Every study's results/<study>/README.md is the one its committed files give
 # (scripts/study_reports.py; no trial is run).

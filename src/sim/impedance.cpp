@@ -40,7 +40,7 @@ void ImpedanceController::apply(const mjModel*, mjData* d) const {
     // world clears it once per step.
     d->qfrc_applied[p.dof_x] += f.x();
     d->qfrc_applied[p.dof_z] += f.y();
-    // Explicit, like the slides' spring: stable while k h^2 << I (config.cpp).
+    // Explicit, like the slides' spring: stable while k h^2 << I (sim/limb_fields.hpp, kMaxPitchStiffness).
     if (gains_[i].pitch_stiffness > 0.0)
       d->qfrc_applied[p.dof_pitch] += gains_[i].pitch_stiffness * (pitch_target_[i] - d->qpos[p.qpos_pitch]);
   }

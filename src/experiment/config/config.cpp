@@ -266,7 +266,7 @@ void read_controller(Reader r, Config& config, const sim::LimbDescription& limb)
   if (c.mpc.limits.f_break >= c.mpc.limits.f_discomfort) l.fail("f_break", "must be below f_discomfort");
   l.done();
   // The key velocity_mpc's gain had before controllers had options of their
-  // own: every resolved config still carries it at 3 (config_dump.cpp), so
+  // own: every resolved config still carries it at 3 (config_schema.cpp), so
   // that the ids of results from before stay as they were; it means nothing.
   if (r.has("velocity_gain")) {
     double legacy = kLegacyVelocityGain;

@@ -110,15 +110,16 @@ std::vector<ConfigKey> make_keys() {
 
   // Only a limb other than the paper's is written: a leg config's text (and
   // so its hash and trial ids) is what it was before limbs had a name.
-  add(shown_when(structured("", "limb", "right_leg", "right_leg, right_arm, or a .limb.yaml file",
+  add(shown_when(structured("", "limb", "right_leg", "one of " + sim::limb_names() + ", or a .limb.yaml file",
                             "the limb the robot moves (models/<limb>.limb.yaml): its scene, the controller's nominal "
                             "links, and the defaults of paddles, protocol.start, protocol.goal and the joint limits; "
                             "`limb: {name: ..., links: [...]}` gives the links too",
                             [](std::ostream& s, const Config& c, bool) { s << "limb: " << c.limb << "\n"; }),
                  [](const Config& c, bool) { return c.limb != sim::right_leg().name; }));
 
-  add(quoted(member("scene", schema::text("model", "", "MJCF file, relative to the config file; \"\": the limb's "
-                                                       "built-in scene (only with human.preset: paper_ragdoll)"),
+  add(quoted(member("scene", schema::text("model", "", "MJCF file, relative to the config file (only with human.preset: "
+                                                       "paper_ragdoll: a generated body is its own scene); \"\": the "
+                                                       "limb's built-in scene"),
                     &Config::scene, &SceneConfig::model)));
   add(member("scene", num_key("timestep", Range{1e-5, 0.01}, "s (1 kHz physics)"), &Config::scene,
              &SceneConfig::timestep));
@@ -250,11 +251,11 @@ std::vector<ConfigKey> make_keys() {
                         &Config::sensing, &SensingConfig::kalman_process_noise),
                  filter_on));
 
-  add(structured("protocol", "start", "the limb file's (the leg: [0.2, -0.1])",
+  add(structured("protocol", "start", "the limb file's (the leg: " + number_list(sim::right_leg().start) + ")",
                  "one angle per link, rad, each in [-3.2, 3.2]",
                  "rad: each link from horizontal where the trial starts",
                  [](std::ostream& s, const Config& c, bool) { s << "  start: " << number_list(c.protocol.start) << "\n"; }));
-  add(structured("protocol", "goal", "the limb file's (the leg: [0.628, 0.385], Goal 1)",
+  add(structured("protocol", "goal", "the limb file's (the leg: " + number_list(sim::right_leg().goal) + ", Goal 1)",
                  "one angle per link, rad, each in [-3.2, 3.2]",
                  "rad: the goal pose; one within q_thresh_goal of the start is refused (T would be 0)",
                  [](std::ostream& s, const Config& c, bool) { s << "  goal: " << number_list(c.protocol.goal) << "\n"; }));
