@@ -246,7 +246,7 @@ def report_lines(rows, wall_time=None):
               "paddle's) or knowing it (`model.tissue: true`: the paddle in series with the tissue). Without tissue the "
               "model flag changes nothing, so it is not run. Controllers:", ""]
     lines += [f"- `{c}`: {title}" for c, title in CONTROLLERS]
-    lines += ["", "| Controller | Tissue | Table I Goal 1 | Table I Goal 2 | Fig. 4 goals | Fig. 4 held | "
+    lines += ["", "| Controller | Tissue | Table I Goal 1 | Table I Goal 2 | Fig. 4 goals | Fig. 4 held (of the successes) | "
               "Fig. 4 reachable goals that succeed | Prediction RMS q (rad) | Prediction RMS f (N) | "
               "Peak force thigh / shank paddle (N) |",
               "|---|---|---|---|---|---|---|---|---|---|"]
@@ -265,7 +265,7 @@ def report_lines(rows, wall_time=None):
                          f"{mean([num(r['max_force_thigh']) for r in good], 1)} / "
                          f"{mean([num(r['max_force_shank']) for r in good], 1)} |")
     lines += ["", "Prediction errors: means over every trial that ran (Table I and Fig. 4); peak forces: means over the "
-              "successful trials of each paddle's largest |f| over every 1 kHz physics step.", ""]
+              "successful trials of Table I and Fig. 4 together of each paddle's largest |f| over every 1 kHz physics step.", ""]
 
     # The target.
     t1 = select(rows, "beyond", "table1", "relaxed")
