@@ -24,7 +24,7 @@ function(limbmpc_test name)
 endfunction()
 
 # Shared by tests and benchmarks: an exact reference QP solver and problem generators.
-add_library(limbmpc_testsupport STATIC support/reference_qp.cpp support/qp_generators.cpp)
+add_library(limbmpc_testsupport STATIC support/reference_qp.cpp support/qp_generators.cpp support/paper_leg.cpp)
 target_include_directories(limbmpc_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(limbmpc_testsupport PUBLIC limbmpc_mpc PRIVATE limbmpc_warnings)
 limbmpc_reuse_pch(limbmpc_testsupport)
@@ -60,15 +60,15 @@ endif()
 limbmpc_test(test_limb
   SOURCES limb/test_kinematics.cpp limb/test_gravity.cpp limb/test_linearisation.cpp limb/test_passive.cpp
           limb/test_anthropometry.cpp limb/test_holding_force.cpp
-  DEPS limbmpc_limb)
+  DEPS limbmpc_limb limbmpc_testsupport)
 
 limbmpc_test(test_sim
   SOURCES sim/test_world.cpp sim/test_scene.cpp sim/test_sensing_stage.cpp sim/test_angle_filter.cpp sim/test_human_scene.cpp sim/test_arm_scene.cpp
-  DEPS limbmpc_experiment)
+  DEPS limbmpc_experiment limbmpc_testsupport)
 
 limbmpc_test(test_mpc
   SOURCES mpc/test_mpc.cpp mpc/test_fig2_cost.cpp mpc/test_controllers.cpp mpc/test_horizon_mpc.cpp mpc/test_model_estimator.cpp
-  DEPS limbmpc_mpc)
+  DEPS limbmpc_mpc limbmpc_testsupport)
 
 limbmpc_test(test_trial
   SOURCES experiment/test_trial.cpp experiment/test_path_planner.cpp experiment/follow_contacts_controller.cpp
@@ -90,7 +90,7 @@ limbmpc_test(test_metrics
 
 limbmpc_test(test_config
   SOURCES experiment/test_config.cpp experiment/test_human_config.cpp experiment/test_config_schema.cpp
-  DEPS limbmpc_experiment)
+  DEPS limbmpc_experiment limbmpc_testsupport)
 
 limbmpc_test(test_cli
   SOURCES cli/test_cli_model.cpp cli/test_cli_qp.cpp cli/test_cli_render.cpp cli/test_cli_hold.cpp cli/test_cli_scene.cpp

@@ -43,12 +43,12 @@ py::object to_python(const YAML::Node& node) {
     case YAML::NodeType::Map: {
       py::dict d;
       for (const auto& kv : node) d[py::str(kv.first.Scalar())] = to_python(kv.second);
-      return std::move(d);
+      return d;
     }
     case YAML::NodeType::Sequence: {
       py::list l;
       for (const auto& item : node) l.append(to_python(item));
-      return std::move(l);
+      return l;
     }
     case YAML::NodeType::Scalar:
       // A quoted scalar is a word ("1" stays "1").

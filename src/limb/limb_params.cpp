@@ -15,21 +15,6 @@ bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 }  // namespace
 
-LimbParams paper_leg() {
-  LimbParams p;
-  p.links = {
-      {"thigh", 0.42672, 12.3, 0.5, 0.0618744},
-      {"shank", 0.41402, 4.95, 0.5, 0.0476123},
-  };
-  p.contacts = {
-      {0, 0.2, Mat2::Identity() * 1000.0},
-      {1, 0.198, Mat2::Identity() * 1000.0},
-  };
-  p.gravity = 9.81;
-  p.gravity_form = GravityForm::paper_eq20;
-  return p;
-}
-
 void validate(const LimbParams& p) {
   const int m = static_cast<int>(p.links.size());
   const int n = static_cast<int>(p.contacts.size());

@@ -61,10 +61,6 @@ struct LimbParams {
   }
 };
 
-// The paper's leg: thigh and shank (with foot) of a 50th-percentile male,
-// contacts 0.2 m from the hip and 0.198 m from the knee, K = 1000 N/m.
-LimbParams paper_leg();
-
 // Throws std::invalid_argument naming the offending field when a value is
 // non-physical (non-positive mass or length, contact off its link, ...).
 void validate(const LimbParams& params);

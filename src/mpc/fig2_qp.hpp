@@ -33,8 +33,10 @@ struct CostWeights {
 };
 
 struct QpLimits {
-  // [min, max] per joint on the relative angle; the paper's hip and knee.
-  std::vector<std::pair<double, double>> joint = {{-0.785, 2.051}, {-1.824, -0.01}};
+  // [min, max] per joint on the relative angle, one per joint of the limb:
+  // its limb file's (models/<limb>.limb.yaml, links[].limits). No default:
+  // a QP for limits of another length is refused.
+  std::vector<std::pair<double, double>> joint;
   double step = 0.01;           // m, per coordinate and MPC step (Eq. 11)
   double mu = 0.15;             // friction coefficient assumed by the controller (Eq. 12)
   double f_break = 5.0;         // N, least compressive normal force (Eq. 13)

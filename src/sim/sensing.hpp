@@ -22,8 +22,8 @@
 namespace limbmpc::sim {
 
 struct PaddleReading {
-  limb::Vec2 position;        // paddle centre, world x-z
-  limb::Vec2 force;           // force the paddle applies to the leg, world x-z (N)
+  limb::Vec2 position = limb::Vec2::Zero();  // paddle centre, world x-z
+  limb::Vec2 force = limb::Vec2::Zero();     // force the paddle applies to the leg, world x-z (N)
   limb::Vec2 contact_point = limb::Vec2::Zero();  // force-weighted mean of its contacts with the limb (while it has any)
   int contacts = 0;           // MuJoCo contacts between this paddle and the leg
   // Paddle centre's distance along its link from the proximal joint, and

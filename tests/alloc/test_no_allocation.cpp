@@ -4,6 +4,7 @@
 #include <random>
 #include <vector>
 
+#include "support/paper_leg.hpp"
 #include "experiment/protocol/placement.hpp"
 #include "experiment/config/config.hpp"
 #include "experiment/config/scene_source.hpp"
@@ -84,7 +85,7 @@ void expect_linearising_allocates_nothing(const limb::LimbModel& model) {
   EXPECT_TRUE(std::isfinite(sum));
 }
 
-TEST(NoAllocation, LinearisingTheLimb) { expect_linearising_allocates_nothing(limb::LimbModel(limb::paper_leg())); }
+TEST(NoAllocation, LinearisingTheLimb) { expect_linearising_allocates_nothing(limb::LimbModel(testing::paper_leg())); }
 
 TEST(NoAllocation, TheOneKilohertzLoop) {
   const sim::Scene scene = sim::Scene::load(LIMBMPC_SOURCE_DIR "/models/supine_human.xml");
@@ -183,10 +184,10 @@ TEST(NoAllocation, TheOneKilohertzLoopOfTheArm) {
 // started, along a path; nothing allocates once the first plans sized the
 // workspaces. With re-linearisation too (a second linearisation per stage and a second solve).
 void expect_horizon_planning_allocates_nothing(bool relinearise) {
-  limb::LimbParams truth = limb::paper_leg();
+  limb::LimbParams truth = testing::paper_leg();
   truth.gravity_form = limb::GravityForm::energy_gradient;
   const limb::LimbModel balance(truth);
-  mpc::HorizonPlanner planner(limb::paper_leg(), mpc::MpcParams{}, mpc::HorizonSettings{10, relinearise, 0.0});
+  mpc::HorizonPlanner planner(testing::paper_leg(), testing::paper_mpc_params(), mpc::HorizonSettings{10, relinearise, 0.0});
   std::vector<mpc::MeasuredState> states;
   std::vector<std::vector<limb::JointVector>> targets;
   for (int i = 0; i < 60; ++i) {

@@ -60,7 +60,9 @@ TEST(ConfigSchema, EveryKeyHasADocAndOnePath) {
   for (const ConfigKey& k : config_keys()) {
     EXPECT_FALSE(k.key.doc.empty()) << k.path();
     EXPECT_TRUE(paths.insert(k.path()).second) << k.path() << " is described twice";
-    if (k.structured()) EXPECT_FALSE(k.accepts_text.empty()) << k.path();
+    if (k.structured()) {
+      EXPECT_FALSE(k.accepts_text.empty()) << k.path();
+    }
   }
   for (const auto& k : paddle_keys()) EXPECT_FALSE(k.key.doc.empty()) << k.key.name;
   for (const auto& k : link_keys()) EXPECT_FALSE(k.key.doc.empty()) << k.key.name;
@@ -68,8 +70,11 @@ TEST(ConfigSchema, EveryKeyHasADocAndOnePath) {
 
 TEST(ConfigSchema, TheDefaultsAreTheConfigsOwn) {
   const Config defaults = parse_config("", "empty.yaml");
-  for (const ConfigKey& k : config_keys())
-    if (k.get) EXPECT_EQ(k.get(defaults), k.key.default_value) << k.path();
+  for (const ConfigKey& k : config_keys()) {
+    if (k.get) {
+      EXPECT_EQ(k.get(defaults), k.key.default_value) << k.path();
+    }
+  }
 }
 
 TEST(ConfigSchema, EveryScalarKeyIsReadWrittenAndReadBack) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/paper_leg.hpp"
 #include "experiment/config/config.hpp"
 #include "experiment/config/config_dump.hpp"
 #include "experiment/config/human.hpp"
@@ -22,7 +23,7 @@ std::string hash_of(const Config& c) { return hash_text(config_identity(c)); }
 TEST(HumanConfig, DefaultIsThePaperRagdollAndTodaysControllerModel) {
   const Config c = parse_config("", "<defaults>");
   EXPECT_TRUE(c.human.is_paper_ragdoll());
-  const limb::LimbParams model = controller_limb(c), paper = limb::paper_leg();
+  const limb::LimbParams model = controller_limb(c), paper = testing::paper_leg();
   ASSERT_EQ(model.links.size(), 2u);
   for (int k = 0; k < 2; ++k) {
     EXPECT_EQ(model.links[k].name, paper.links[k].name);
@@ -31,6 +32,18 @@ TEST(HumanConfig, DefaultIsThePaperRagdollAndTodaysControllerModel) {
     EXPECT_EQ(model.links[k].radius, paper.links[k].radius);
     EXPECT_EQ(model.links[k].com_fraction, paper.links[k].com_fraction);
   }
+  // The lower layers' tests use that fixture for the paper's leg: it is the
+  // limb file's (contacts and the MPC's joint limits too), so neither can
+  // drift from the other.
+  ASSERT_EQ(model.contacts.size(), paper.contacts.size());
+  for (std::size_t i = 0; i < paper.contacts.size(); ++i) {
+    EXPECT_EQ(model.contacts[i].link, paper.contacts[i].link);
+    EXPECT_EQ(model.contacts[i].distance, paper.contacts[i].distance);
+    EXPECT_EQ(model.contacts[i].stiffness, paper.contacts[i].stiffness);
+  }
+  EXPECT_EQ(c.controller.mpc.limits.joint, testing::paper_limits().joint);
+  EXPECT_EQ(Config{}.controller.mpc.limits.joint, testing::paper_limits().joint);
+  EXPECT_EQ(model.gravity_form, paper.gravity_form);
   EXPECT_EQ(model.passive, nullptr);
   EXPECT_EQ(c.model.passive_moments, limb::PassiveModelKind::none);
   // The scene is today's file, byte for byte, named by its digest as before.

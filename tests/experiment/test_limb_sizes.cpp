@@ -54,7 +54,9 @@ TrialResult run_and_check_sizes(const fs::path& config_path, int links, int padd
   EXPECT_EQ(static_cast<int>(r.paddle_names.size()), paddles);
   // Records exist once the limb has settled on its paddles; a limb that
   // cannot settle says so.
-  if (r.steps.empty()) EXPECT_NE(r.metrics.failure.find("could not settle"), std::string::npos) << r.metrics.failure;
+  if (r.steps.empty()) {
+    EXPECT_NE(r.metrics.failure.find("could not settle"), std::string::npos) << r.metrics.failure;
+  }
   for (const StepRecord& s : r.steps) {
     EXPECT_EQ(s.q.size(), links);
     EXPECT_EQ(s.force.size(), 2 * paddles);

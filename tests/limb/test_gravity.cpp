@@ -5,10 +5,13 @@
 #include <Eigen/QR>
 #include <memory>
 
+#include "support/paper_leg.hpp"
 #include "limb/limb_test_support.hpp"
 
 namespace limbmpc::limb {
 namespace {
+
+using limbmpc::testing::paper_leg;
 
 using testing::central_difference;
 using testing::relative_error;

@@ -9,11 +9,14 @@
 
 #include <Eigen/LU>
 
+#include "support/paper_leg.hpp"
 #include "limb/equilibrium.hpp"
 #include "limb/limb_test_support.hpp"
 
 namespace limbmpc::limb {
 namespace {
+
+using limbmpc::testing::paper_leg;
 
 // lambda_i >= 0: the push along contact i's inward normal (f_i = -lambda_i n_i).
 Eigen::VectorXd pushes(const LimbModel& model, const JointVector& q, const ContactVector& f) {

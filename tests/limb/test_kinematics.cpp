@@ -3,10 +3,13 @@
 
 #include <cmath>
 
+#include "support/paper_leg.hpp"
 #include "limb/limb_test_support.hpp"
 
 namespace limbmpc::limb {
 namespace {
+
+using limbmpc::testing::paper_leg;
 
 using testing::central_difference;
 using testing::relative_error;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "support/paper_leg.hpp"
 #include "limb/equilibrium.hpp"
 #include "limb/limb_test_support.hpp"
 #include "limb/linearisation.hpp"
@@ -12,6 +13,8 @@
 
 namespace limbmpc::limb {
 namespace {
+
+using limbmpc::testing::paper_leg;
 
 using testing::relative_error;
 

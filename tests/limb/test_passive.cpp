@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "support/paper_leg.hpp"
 #include "limb/anderson_passive.hpp"
 #include "limb/limb_model.hpp"
 #include "limb/planar_leg_passive.hpp"
@@ -13,6 +14,8 @@
 
 namespace limbmpc::limb {
 namespace {
+
+using limbmpc::testing::paper_leg;
 
 constexpr double kRad = std::numbers::pi / 180.0;
 

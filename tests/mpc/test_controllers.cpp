@@ -5,13 +5,14 @@
 #include <memory>
 #include <stdexcept>
 
+#include "support/paper_leg.hpp"
 #include "limb/equilibrium.hpp"
 #include "mpc/limb_controller.hpp"
 
 namespace limbmpc::mpc {
 namespace {
 
-ControllerContext paper_context() { return ControllerContext{limb::paper_leg(), MpcParams{}, nullptr}; }
+ControllerContext paper_context() { return ControllerContext{testing::paper_leg(), testing::paper_mpc_params(), nullptr}; }
 
 // A control instant at the paper's 3 Hz.
 constexpr ControlInstant kAt3Hz{0.0, 1.0 / 3.0};
@@ -42,7 +43,7 @@ TEST(Controllers, TheRegistryKnowsTheBuiltInsAndRefusesUnknownNames) {
 
 TEST(Controllers, ThePapersMpcReportsItsQpAndTheAblationsDropTheirRows) {
   std::vector<qp::Problem> recorded;
-  const limb::LimbModel model(limb::paper_leg());
+  const limb::LimbModel model(testing::paper_leg());
   const MeasuredState state = holding_state(model, 0.3, 0.0);
   limb::JointVector dq(2);
   dq << 0.01, 0.01;
@@ -77,7 +78,7 @@ TEST(Controllers, ThePapersMpcReportsItsQpAndTheAblationsDropTheirRows) {
 }
 
 TEST(Controllers, TheKinematicBaselineMovesTheContactsAlongJdqWithinTheStepLimit) {
-  const limb::LimbModel model(limb::paper_leg());
+  const limb::LimbModel model(testing::paper_leg());
   const std::unique_ptr<LimbController> c = make_controller("kinematic", paper_context());
   // Holding forces already right and a small desired motion: dx = J dq_des
   // plus the holding offset's change, within 0.01 m.
@@ -118,7 +119,7 @@ TEST(Controllers, TheKinematicBaselineLetsUnexpectedErrorsThrough) {
       return limb::JointMatrix::Zero(q.size(), q.size());
     }
   };
-  const limb::LimbModel plain(limb::paper_leg());
+  const limb::LimbModel plain(testing::paper_leg());
   const MeasuredState state = holding_state(plain, 0.3, 0.0);
   limb::JointVector dq(2);
   dq << 0.002, -0.001;
@@ -140,7 +141,7 @@ TEST(Controllers, TheKinematicBaselineLetsUnexpectedErrorsThrough) {
 // damps only the motion relative to the target, so a leg that follows a
 // moving target is not slowed, and in a hold the two are the same.
 TEST(Controllers, TrackingMpcDampsOnlyMotionRelativeToItsTarget) {
-  const limb::LimbModel model(limb::paper_leg());
+  const limb::LimbModel model(testing::paper_leg());
   // The default gain, 9 per s, is 3 per step at 3 Hz (as it was).
   const double k = resolve_options("velocity_mpc", {}).number("velocity_gain") * kAt3Hz.period;
   EXPECT_EQ(k, 3.0);
@@ -186,7 +187,7 @@ TEST(Controllers, TrackingMpcDampsOnlyMotionRelativeToItsTarget) {
 // velocity_gain is per second: at 6 Hz the same gain damps the measured
 // motion with half the per-step factor it has at 3 Hz (gain x period).
 TEST(Controllers, VelocityMpcsGainIsPerSecondAtAnyRate) {
-  const limb::LimbModel model(limb::paper_leg());
+  const limb::LimbModel model(testing::paper_leg());
   const MeasuredState s1 = holding_state(model, 0.30, 0.00);
   const MeasuredState s2 = holding_state(model, 0.31, -0.005);
   limb::JointVector dq(2);
@@ -246,7 +247,7 @@ TEST(Controllers, OptionsAreDeclaredPerControllerAndUnknownOnesRefused) {
 // The solver's iterations are a typed field of the step (the metrics sum
 // it), the same count as paper_mpc's "iterations" column of steps.csv.
 TEST(Controllers, StepsReportTheirSolverIterationsInATypedField) {
-  const limb::LimbModel model(limb::paper_leg());
+  const limb::LimbModel model(testing::paper_leg());
   const MeasuredState state = holding_state(model, 0.3, 0.0);
   limb::JointVector dq(2);
   dq << 0.05, 0.05;  // far enough that the step limit binds: the active set works

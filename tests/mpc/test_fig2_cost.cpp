@@ -9,6 +9,7 @@
 #include <string>
 #include <random>
 
+#include "support/paper_leg.hpp"
 #include "limb/linearisation.hpp"
 #include "mpc/fig2_qp.hpp"
 
@@ -33,8 +34,8 @@ limb::JointVector from_relative(double hip, double knee) {
 
 class Fig2Reference : public ::testing::Test {
  protected:
-  limb::LimbModel model{limb::paper_leg()};
-  QpLimits limits;
+  limb::LimbModel model{testing::paper_leg()};
+  QpLimits limits = testing::paper_limits();
   std::mt19937 rng{20240611};
 
   double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "support/paper_leg.hpp"
 #include "limb/equilibrium.hpp"
 #include "mpc/controller.hpp"
 #include "mpc/horizon_mpc.hpp"
@@ -25,7 +26,7 @@ limb::JointVector q2(double a, double b) {
 MeasuredState state_at(double qt, double qs, std::mt19937& rng) {
   MeasuredState s;
   s.q = q2(qt, qs);
-  limb::LimbParams p = limb::paper_leg();
+  limb::LimbParams p = testing::paper_leg();
   p.gravity_form = limb::GravityForm::energy_gradient;
   s.force = limb::normal_holding_force(limb::LimbModel(p), s.q);
   std::uniform_real_distribution<double> noise(-3.0, 3.0);
@@ -47,10 +48,10 @@ TEST(HorizonMpc, OneStageIsThePapersMpcTo1e9) {
     const double qt = thigh(rng);
     const MeasuredState s = state_at(qt, qt + knee(rng), rng);
     const limb::JointVector dq_des = q2(aim(rng), aim(rng));
-    MpcController paper(limb::paper_leg(), MpcParams{});
+    MpcController paper(testing::paper_leg(), testing::paper_mpc_params());
     MpcStep a, b;
     paper.step(s, dq_des, a);
-    HorizonPlanner horizon(limb::paper_leg(), MpcParams{}, HorizonSettings{1, false, 0.0});
+    HorizonPlanner horizon(testing::paper_leg(), testing::paper_mpc_params(), HorizonSettings{1, false, 0.0});
     const std::vector<limb::JointVector> targets = {s.q + dq_des};
     horizon.plan(s, targets, b);
     ASSERT_EQ(a.kind, b.kind) << trial;
@@ -73,7 +74,7 @@ TEST(HorizonMpc, OneStageIsThePapersMpcTo1e9) {
 // angles and forces of every stage.
 TEST(HorizonMpc, CondensedQpIsTheSumOverStagesOfThePredictions) {
   std::mt19937 rng(7);
-  const limb::LimbModel model(limb::paper_leg());
+  const limb::LimbModel model(testing::paper_leg());
   const MeasuredState s = state_at(0.4, 0.1, rng);
   const int N = 6, nd = 4;
   const CostWeights w{5e9, 500, 1, };
@@ -88,7 +89,7 @@ TEST(HorizonMpc, CondensedQpIsTheSumOverStagesOfThePredictions) {
   const auto targets = line_targets(s.q, s.q + q2(0.1, 0.2), N);
   HorizonWorkspace work;
   qp::Problem p;
-  const HorizonLayout layout = assemble_horizon_qp(model, stages, s.q, s.force, targets, w, delta, QpLimits{},
+  const HorizonLayout layout = assemble_horizon_qp(model, stages, s.q, s.force, targets, w, delta, testing::paper_limits(),
                                                    QpRows{}, work, p);
   ASSERT_EQ(p.variables(), N * nd);
   ASSERT_EQ(layout.rows(), N * 8);
@@ -145,7 +146,7 @@ TEST(HorizonMpc, KktConditionsOfTheCondensedQpAtTenStages) {
     const MeasuredState s = state_at(qt, qt + knee(rng), rng);
     const auto targets = line_targets(s.q, s.q + q2(0.1, 0.1), 10);
     for (const bool relinearise : {false, true}) {
-      HorizonPlanner planner(limb::paper_leg(), MpcParams{}, HorizonSettings{10, relinearise, 0.0});
+      HorizonPlanner planner(testing::paper_leg(), testing::paper_mpc_params(), HorizonSettings{10, relinearise, 0.0});
       MpcStep out;
       planner.plan(s, targets, out);
       if (out.kind != StepKind::hard) continue;

@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "support/paper_leg.hpp"
 #include "limb/equilibrium.hpp"
 #include "limb/leg_passive.hpp"
 #include "limb/planar_leg_passive.hpp"
@@ -21,13 +22,13 @@ std::shared_ptr<const limb::PassiveMoment> leg_passive(double scale, limb::Gravi
 // The controller's nominal model (paper form, as configured) and a true leg
 // whose masses, lengths, passive moments and stiffness differ by `truth`.
 limb::LimbParams nominal_leg(bool passive) {
-  limb::LimbParams p = limb::paper_leg();
+  limb::LimbParams p = testing::paper_leg();
   if (passive) p.passive = leg_passive(1.0, p.gravity_form);
   return p;
 }
 
 limb::LimbParams true_leg(const ModelScales& truth, bool passive) {
-  limb::LimbParams p = limb::paper_leg();
+  limb::LimbParams p = testing::paper_leg();
   p.gravity_form = limb::GravityForm::energy_gradient;  // the physical balance
   for (auto& l : p.links) {
     l.mass *= truth.mass;

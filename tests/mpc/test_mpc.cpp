@@ -1,6 +1,7 @@
 // Waypoints, the follower's rules, and the MPC step's constraints.
 #include <gtest/gtest.h>
 
+#include "support/paper_leg.hpp"
 #include "limb/equilibrium.hpp"
 #include "mpc/controller.hpp"
 #include "mpc/trajectory.hpp"
@@ -49,18 +50,18 @@ TEST(Trajectory, FollowerAdvancesOneWaypointAtATimeAndNeedsTheGoalThreshold) {
 }
 
 struct Fixture {
-  limb::LimbModel model{limb::paper_leg()};
+  limb::LimbModel model{testing::paper_leg()};
   MeasuredState state;
   Fixture(double qt, double qs) {
     state.q = q2(qt, qs);
-    limb::LimbParams p = limb::paper_leg();
+    limb::LimbParams p = testing::paper_leg();
     p.gravity_form = limb::GravityForm::energy_gradient;
     state.force = limb::normal_holding_force(limb::LimbModel(p), state.q);
   }
 };
 
 TEST(MpcStep, HardStepRespectsEveryFig2Constraint) {
-  MpcController mpc(limb::paper_leg(), MpcParams{});
+  MpcController mpc(testing::paper_leg(), testing::paper_mpc_params());
   for (const auto& pose : {std::pair{0.2, -0.1}, std::pair{0.5, 0.2}, std::pair{0.4, -0.3}}) {
     Fixture fx(pose.first, pose.second);
     MpcStep step;
@@ -83,7 +84,7 @@ TEST(MpcStep, HardStepRespectsEveryFig2Constraint) {
 }
 
 TEST(MpcStep, InfeasibleHardProblemUsesSoftModeWithHardStepLimits) {
-  MpcController mpc(limb::paper_leg(), MpcParams{});
+  MpcController mpc(testing::paper_leg(), testing::paper_mpc_params());
   Fixture fx(0.3, 0.0);
   // A shear far outside the friction cone on both paddles: no 1 cm step can fix it.
   fx.state.force[0] += 60.0;
@@ -95,9 +96,9 @@ TEST(MpcStep, InfeasibleHardProblemUsesSoftModeWithHardStepLimits) {
   EXPECT_FALSE(step.relaxed.empty());
   EXPECT_LE(step.dx_eq.lpNorm<Eigen::Infinity>(), 0.01 + 1e-12);
 
-  MpcParams hard_only;
+  MpcParams hard_only = testing::paper_mpc_params();
   hard_only.soft_mode = false;
-  MpcController strict(limb::paper_leg(), hard_only);
+  MpcController strict(testing::paper_leg(), hard_only);
   strict.step(fx.state, q2(0.01, 0.01), step);
   EXPECT_EQ(step.kind, StepKind::failed);
   EXPECT_EQ(step.status, qp::Status::infeasible);
@@ -106,9 +107,9 @@ TEST(MpcStep, InfeasibleHardProblemUsesSoftModeWithHardStepLimits) {
 }
 
 TEST(MpcStep, SingularModelIsAFailedStepWithAReason) {
-  limb::LimbParams one_paddle = limb::paper_leg();
+  limb::LimbParams one_paddle = testing::paper_leg();
   one_paddle.contacts.pop_back();
-  MpcParams params;
+  MpcParams params = testing::paper_mpc_params();
   params.limits.joint = {{-0.785, 2.051}, {-1.824, -0.01}};
   MpcController mpc(one_paddle, params);
   MeasuredState state;
@@ -122,9 +123,9 @@ TEST(MpcStep, SingularModelIsAFailedStepWithAReason) {
 
 TEST(MpcStep, NloptBackendGivesTheSameStep) {
   Fixture fx(0.35, 0.05);
-  MpcParams a, b;
+  MpcParams a = testing::paper_mpc_params(), b = testing::paper_mpc_params();
   b.backend = qp::Backend::nlopt;
-  MpcController ma(limb::paper_leg(), a), mb(limb::paper_leg(), b);
+  MpcController ma(testing::paper_leg(), a), mb(testing::paper_leg(), b);
   MpcStep sa, sb;
   ma.step(fx.state, q2(0.02, 0.02), sa);
   mb.step(fx.state, q2(0.02, 0.02), sb);
@@ -137,9 +138,9 @@ TEST(MpcStep, NloptBackendGivesTheSameStep) {
 // is NLopt's answer to the same QP, marked soft with the reason, not a
 // failed (zero) step and never the capped iterate.
 TEST(Mpc, AnActiveSetSolveAtItsIterationCapFallsBackToNlopt) {
-  MpcParams capped;
+  MpcParams capped = testing::paper_mpc_params();
   capped.active_set.max_iterations = 1;
-  MpcController full(limb::paper_leg(), MpcParams{}), one(limb::paper_leg(), capped);
+  MpcController full(testing::paper_leg(), testing::paper_mpc_params()), one(testing::paper_leg(), capped);
   const Fixture fx(0.2, -0.1);
   const MeasuredState& state = fx.state;
   const limb::JointVector dq = q2(0.03, 0.03);  // far: the step limits bind, more than one iteration

@@ -167,7 +167,7 @@ TEST(ArmScene, TheTrunkRestsOnFiveSupportsAndTheArmOnThePaddlesAlone) {
   }
 }
 
-// The controller's nominal arm (experiment::nominal_arm) is the arm MuJoCo
+// The controller's nominal arm (experiment::nominal_links) is the arm MuJoCo
 // simulates, read off the scene: lengths, masses and centres of mass exactly,
 // contact radii within 1 mm (the paddles sit near, not at, the ellipsoids'
 // middles on a generated arm).
@@ -178,7 +178,7 @@ TEST(ArmModel, TheControllersArmIsTheSimulatedArm) {
     World w(scene, experiment::world_config(config));
     w.set_limb_pose(limb::joint_vector(std::vector<double>{0.4, 0.8}));
     const limb::LimbParams world = experiment::simulated_leg(w);
-    const std::vector<limb::LinkParams> nominal = experiment::nominal_arm(config.human);
+    const std::vector<limb::LinkParams> nominal = experiment::nominal_links(config.human, sim::right_arm());
     ASSERT_EQ(world.links.size(), 2u);
     for (int k = 0; k < 2; ++k) {
       EXPECT_EQ(world.links[k].name, nominal[k].name);

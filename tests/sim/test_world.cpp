@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/paper_leg.hpp"
 #include "experiment/protocol/placement.hpp"
 #include "limb/equilibrium.hpp"
 #include "sim/mujoco_errors.hpp"
@@ -111,7 +112,7 @@ TEST(World, StaticHoldAtTheStartPoseMatchesTheQuasistaticModel) {
   // to 0.66 of its length, so the shank paddle carries about a third more and
   // the thigh paddle about a quarter less than the nominal model predicts.
   // This asserts the foot's effect (sign and size) and reports it.
-  limb::LimbParams nominal = limb::paper_leg();
+  limb::LimbParams nominal = testing::paper_leg();
   nominal.gravity_form = limb::GravityForm::energy_gradient;
   const limb::ContactVector f_nominal = limb::normal_holding_force(limb::LimbModel(nominal), start);
   double gaps[2];

@@ -1,3 +1,4 @@
+#include "support/paper_leg.hpp"
 #include "support/qp_generators.hpp"
 
 #include <Eigen/LU>
@@ -44,7 +45,7 @@ namespace {
 
 limb::LimbParams leg(double stiffness, double mass_scale, double length_scale,
                      limb::GravityForm form) {
-  limb::LimbParams p = limb::paper_leg();
+  limb::LimbParams p = testing::paper_leg();
   p.gravity_form = form;
   for (auto& link : p.links) {
     link.mass *= mass_scale;
@@ -106,7 +107,7 @@ qp::Problem build_mpc_qp(const MpcState& s) {
   const limb::Linearisation lin = limb::linearise(model, s.q, options);
   const mpc::QpInputs in{s.q, s.force, s.dq_des};
   qp::Problem p;
-  mpc::assemble_fig2_qp(model, lin, in, s.weights, mpc::QpLimits{}, p);
+  mpc::assemble_fig2_qp(model, lin, in, s.weights, testing::paper_limits(), p);
   return p;
 }
 

@@ -532,6 +532,12 @@ const sim::LimbDescription& limb_description(const Config& config) {
   return *d;
 }
 
+mpc::MpcParams limb_mpc_params(const sim::LimbDescription& limb) {
+  mpc::MpcParams params;
+  for (const auto& l : limb.links) params.limits.joint.push_back(l.limits);
+  return params;
+}
+
 LimbDefaults limb_defaults(const std::string& limb) {
   // All of them the limb file's (models/<limb>.limb.yaml).
   const sim::LimbDescription* d = sim::find_limb(limb);

@@ -22,7 +22,7 @@
 namespace limbmpc::experiment {
 
 // The leg the controller's model is built from: by default the simulated
-// human's nominal leg (nominal_leg(human)); leg.links in a config replaces it.
+// human's nominal leg (nominal_links(human, limb)); leg.links in a config replaces it.
 struct LegConfig {
   double gravity = 9.81;
   std::vector<limb::LinkParams> links = nominal_links(HumanConfig{}, sim::right_leg());  // the limb file's
@@ -71,12 +71,16 @@ struct SceneConfig {
   int noslip_iterations = -1;          // MuJoCo's noslip passes; -1: as the scene file says
 };
 
+// MpcParams{} with the joint limits of `limb` (its limb file's links[].limits).
+mpc::MpcParams limb_mpc_params(const sim::LimbDescription& limb);
+
 // The MPC (Fig. 2 and Sec. IV-A): weights, limits, rate and QP backend,
 // shared by the controllers built on its QP; and each controller's own options.
 struct ControllerConfig {
   std::string type = "paper_mpc";  // a name in the controller registry (mpc/limb_controller.hpp)
   double rate_hz = 3.0;
-  mpc::MpcParams mpc;
+  // The leg's joint limits; read_config sets the config's limb's.
+  mpc::MpcParams mpc = limb_mpc_params(sim::right_leg());
   // This many soft-mode steps in a row end the trial ("hard-infeasible QP streak").
   int infeasible_streak = 45;
   // The controller that brings a leg that settled away from the start pose

@@ -11,31 +11,25 @@ limb::BodySegments body_segments(const HumanConfig& human) {
   return limb::de_leva_body(human.sex, human.stature, human.mass);
 }
 
-std::vector<limb::LinkParams> nominal_leg(const HumanConfig& human) {
-  if (human.is_paper_ragdoll()) return limb::paper_leg().links;
+std::vector<limb::LinkParams> nominal_leg(const HumanConfig& human, const sim::LimbDescription& leg) {
   const limb::BodySegments b = body_segments(human);
   const sim::LegShapeScale shape = sim::leg_shape_scale(b);
-  const std::vector<limb::LinkParams> paper = limb::paper_leg().links;
+  const limb::LinkParams &thigh = leg.links.at(0).nominal, &shank = leg.links.at(1).nominal;
   return {
-      {"thigh", b.thigh.length, b.thigh.mass, b.thigh.com_fraction, paper[0].radius * shape.thigh},
-      {"shank", b.shank.length, b.shank.mass + b.foot.mass, b.shank.com_fraction, paper[1].radius * shape.shank},
+      {thigh.name, b.thigh.length, b.thigh.mass, b.thigh.com_fraction, thigh.radius * shape.thigh},
+      {shank.name, b.shank.length, b.shank.mass + b.foot.mass, b.shank.com_fraction, shank.radius * shape.shank},
   };
 }
 
-std::vector<limb::LinkParams> nominal_arm(const HumanConfig& human) {
-  if (human.is_paper_ragdoll()) {
-    // models/supine_human_arm.xml: hand centre 0.07 m beyond the wrist.
-    constexpr double forearm = 1.4, hand = 0.5, length = 0.26;
-    const double com = (forearm * 0.13 + hand * (length + 0.07)) / (forearm + hand);
-    return {{"upper_arm", 0.29, 2.35, 0.5, 0.045}, {"forearm", length, forearm + hand, com / length, 0.038}};
-  }
+std::vector<limb::LinkParams> nominal_arm(const HumanConfig& human, const sim::LimbDescription& arm) {
   const limb::BodySegments b = body_segments(human);
   const sim::ArmShapeScale shape = sim::arm_shape_scale(b);
   const double fa = b.forearm.length;
   const double com = (b.forearm.mass * b.forearm.com() + b.hand.mass * (fa + b.hand.com())) / (b.forearm.mass + b.hand.mass);
+  const limb::LinkParams &upper = arm.links.at(0).nominal, &fore = arm.links.at(1).nominal;
   return {
-      {"upper_arm", b.upper_arm.length, b.upper_arm.mass, b.upper_arm.com_fraction, 0.045 * shape.upper_arm},
-      {"forearm", fa, b.forearm.mass + b.hand.mass, com / fa, 0.038 * shape.forearm},
+      {upper.name, b.upper_arm.length, b.upper_arm.mass, b.upper_arm.com_fraction, upper.radius * shape.upper_arm},
+      {fore.name, fa, b.forearm.mass + b.hand.mass, com / fa, fore.radius * shape.forearm},
   };
 }
 
@@ -45,8 +39,8 @@ std::vector<limb::LinkParams> nominal_links(const HumanConfig& human, const sim:
     for (const auto& l : limb.links) links.push_back(l.nominal);
     return links;
   }
-  if (limb.generated == "leg") return nominal_leg(human);
-  if (limb.generated == "arm") return nominal_arm(human);
+  if (limb.generated == "leg") return nominal_leg(human, limb);
+  if (limb.generated == "arm") return nominal_arm(human, limb);
   throw std::invalid_argument("the " + limb.name + " has no generated scene: only its own body runs");
 }
 

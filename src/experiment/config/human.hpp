@@ -42,19 +42,18 @@ inline constexpr double kMinMass = 35.0, kMaxMass = 160.0;       // kg
 // paper ragdoll, which is not built from them.
 limb::BodySegments body_segments(const HumanConfig& human);
 
-// The person's leg as the controller's planar model (the paper's model was
-// its ragdoll's): for paper_ragdoll the paper's links exactly; otherwise
-// de Leva's thigh, and shank with the foot's mass lumped in at the shank's
-// centre of mass (as the paper lumped the ragdoll's foot into its shank),
-// contact radii the paper's scaled with the generated leg's cross-section.
-std::vector<limb::LinkParams> nominal_leg(const HumanConfig& human);
+// A generated person's leg as the controller's planar model: de Leva's
+// thigh, and shank with the foot's mass lumped in at the shank's centre of
+// mass (as the paper lumped the ragdoll's foot into its shank), contact
+// radii `leg`'s limb file's (the ragdoll's) scaled with the generated leg's
+// cross-section. Not for paper_ragdoll (nominal_links gives its file's links).
+std::vector<limb::LinkParams> nominal_leg(const HumanConfig& human, const sim::LimbDescription& leg);
 
-// The person's right arm the same way: the upper arm, and the forearm with
-// the hand's mass lumped in where the two's centre of mass is (the hand is
-// welded to the forearm in the scene). For paper_ragdoll, its segments:
-// upper arm 2.35 kg over 0.29 m, forearm 1.4 kg and hand 0.5 kg over 0.26 m.
-// Contact radii: the arm scene's ellipsoids at mid-segment.
-std::vector<limb::LinkParams> nominal_arm(const HumanConfig& human);
+// A generated person's right arm the same way: the upper arm, and the
+// forearm with the hand's mass lumped in where the two's centre of mass is
+// (the hand is welded to the forearm in the scene); contact radii `arm`'s
+// limb file's scaled with the generated arm's cross-section.
+std::vector<limb::LinkParams> nominal_arm(const HumanConfig& human, const sim::LimbDescription& arm);
 
 // The controller's nominal links of `limb` for this person: the limb file's
 // for the paper ragdoll (its own scene's body); nominal_leg or nominal_arm
