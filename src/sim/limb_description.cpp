@@ -176,6 +176,9 @@ std::shared_ptr<const LimbDescription> read_limb_file(const std::string& path) {
   top.read_choice("generated", d.generated, {"", "leg", "arm"});
   top.read("leg_passive", d.leg_passive);
   top.done();
+  if (!d.generated.empty() && m != 2)
+    top.fail("generated", "a generated " + d.generated + " has two links (de Leva's segments); this limb has " +
+                              std::to_string(m));
   if (d.leg_passive && (m != 2 || d.distal_joint.empty()))
     top.fail("leg_passive", "the leg's passive moments are of a two-link leg with its ankle hinged");
   check_against_scene(d, top, at);

@@ -30,7 +30,8 @@ struct LinkDescription {
   std::pair<double, double> limits;  // the MPC's range of the joint's angle (Eq. 10), rad
   // The controller's nominal link for the scene's own body (its length,
   // mass, centre of mass and contact radius); a generated body's come from
-  // de Leva's segments instead (experiment/config/human.hpp).
+  // de Leva's segments instead, with this contact radius scaled by the
+  // generated limb's cross-section (experiment/config/human.hpp).
   limb::LinkParams nominal;
   // m along the link from its joint that the link ends in the scene: only
   // for a last link without a distal body (the foot as a link), where no

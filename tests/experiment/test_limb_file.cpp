@@ -82,6 +82,19 @@ TEST(LimbFile, AGoalOfTheWrongLengthIsRefused) {
   EXPECT_NE(e.find("protocol.goal: expected 1 numbers"), std::string::npos) << e;
 }
 
+// A generated body is de Leva's two segments: a limb of another length
+// cannot be one, and says so where it asks for it.
+TEST(LimbFile, AGeneratedBodyOfAnotherLengthThanTwoLinksIsRefused) {
+  TempDir dir;
+  write(dir.path / "gen.limb.yaml", one_link_limb() + "generated: leg\n");
+  write(dir.path / "c.yaml", "limb: gen.limb.yaml\n");
+  const std::string e = error_of(dir.path / "c.yaml");
+  EXPECT_NE(e.find("gen.limb.yaml:19:"), std::string::npos) << e;
+  EXPECT_NE(e.find("generated: a generated leg has two links (de Leva's segments); this limb has 1"),
+            std::string::npos)
+      << e;
+}
+
 TEST(LimbFile, APaddleLabelThatIsNoWordOrNamesTwoPaddlesIsRefused) {
   TempDir dir;
   std::string limb = one_link_limb();
