@@ -4,7 +4,8 @@
 # results/ is not touched) and compares every file with the committed
 # results/<folder>/ byte for byte (scripts/lib/compare_trees.py), less what
 # records the commit, the host, the date or the time taken: timing.csv,
-# wall_time.json, wall_time.txt, provenance.yaml, processes/ and runs/ (a
+# cost.md (the arm's overheads, from timing.csv), wall_time.json,
+# wall_time.txt, provenance.yaml, processes/ and runs/ (a
 # study's uncommitted run folders: results/limbs/runs, results/tissue/runs and
 # results/robustness_filter/runs) are left out,
 # and so is each study's README.md (it quotes commits and wall times; that it
@@ -57,7 +58,7 @@ for study in "$@"; do
     echo "-- results/$f against the fresh run"
     if ! /usr/bin/python3 scripts/lib/compare_trees.py "results/$f" "$scratch/$f" "${only[@]}" \
         --label-a committed --label-b fresh --details 8 \
-        --skip-file timing.csv --skip-file wall_time.json --skip-file wall_time.txt \
+        --skip-file timing.csv --skip-file cost.md --skip-file wall_time.json --skip-file wall_time.txt \
         --skip-file provenance.yaml --skip-file README.md --skip-dir processes --skip-dir runs \
         --skip-key git_commit --skip-key git_dirty --skip-key commits --skip-key physics_us_per_step; then
       [ "$status" -eq 0 ] && status=1

@@ -142,11 +142,16 @@ def main(out):
         lines.append(f"- {g}: {len(unreachable)} goals unreachable (a paddle would have to pull; not run), "
                      f"{len(failed)} failures, {len(inside)} of them at goals where a paddle must press with less "
                      f"than the floor of {F_BREAK[g]:g} N ({', '.join(inside) or 'none'}).")
-    lines += ["", "## Cost", "",
-              "Each trial's wall time over the wall time inside MuJoCo's step in that trial (timing.csv, measured in",
-              "the same process): the MPC, sensing, bookkeeping and files.", "",
-              "| sweep | trials run | all trials together | per trial, median | per trial, largest | largest of trials over 10 s simulated |",
-              "|---|---|---|---|---|---|"]
+    with open(os.path.join(out, "goal_map.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+    # The cost, from timing.csv: machine-dependent, so in a file of its own
+    # (scripts/check_results.sh compares the outcomes, not the timings).
+    lines = ["# The arm's cost", "", "## Cost", "",
+             "Each trial's wall time over the wall time inside MuJoCo's step in that trial (timing.csv, measured in",
+             "the same process): the MPC, sensing, bookkeeping and files.", "",
+             "| sweep | trials run | all trials together | per trial, median | per trial, largest | largest of trials over 10 s simulated |",
+             "|---|---|---|---|---|---|"]
     for sweep in ("goal_map", "table1"):
         # Trials not run (unreachable goals) have no physics and no overhead.
         timing = [r for r in read_csv(os.path.join(out, sweep, "timing.csv")) if num(r["physics_seconds"]) > 0]
@@ -155,7 +160,7 @@ def main(out):
         long_ = [num(r["overhead"]) for r in timing if int(r["physics_steps"]) > 10000]
         lines.append(f"| {sweep} | {len(timing)} | {100 * total:+.1f} % | {100 * over[len(over) // 2]:+.1f} % | "
                      f"{100 * over[-1]:+.1f} % | {100 * max(long_):+.1f} % |")
-    with open(os.path.join(out, "goal_map.md"), "w") as f:
+    with open(os.path.join(out, "cost.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
 
     table = read_csv(os.path.join(out, "table1", "table.csv"))

@@ -504,12 +504,16 @@ def arm(folder):
         L.append(f"- **Goals below the paper's 5 N floor** (a paddle needs less than f_break to hold the arm): " + ", ".join(
             f"{h['goal']} ({fmt(min(num(h['fn_upper_arm']), num(h['fn_forearm'])), 1)} N: paper "
             f"{outcome(paper_rows[h['goal']]) if h['goal'] in paper_rows else '-'})" for h in below) + ".")
-    lines = open(path(folder, "goal_map.md")).read().split("\n")
+    lines = open(path(folder, "goal_map.md")).read().split("\n") + open(path(folder, "cost.md")).read().split("\n")
     for section in ("## What the failures have in common", "## Cost"):
         if section in lines:
             k = lines.index(section)
-            e = next((i for i in range(k + 1, len(lines)) if lines[i].startswith("## ")), len(lines))
+            e = next((i for i in range(k + 1, len(lines)) if lines[i].startswith(("# ", "## "))), len(lines))
             L += ["", "#" + section] + lines[k + 1:e]
+            if section == "## Cost":
+                while L[-1] == "":
+                    L.pop()
+                L += ["", "(`cost.md`: machine-dependent, from `timing.csv`.)"]
     while L[-1] == "":
         L.pop()
     L += ["", "## Table I on the arm", "", f"`table1.md`. {AVERAGES}", ""]
