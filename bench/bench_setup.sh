@@ -27,7 +27,7 @@ dirty=$( [ -n "$(git status --porcelain --untracked-files=no)" ] && echo " (the 
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
 mem=$(awk '/^MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)
 load() { cut -d' ' -f1-3 /proc/loadavg; }
-missing_study=$(limbmpc_missing_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_RENDER_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}" | xargs)
+missing_study=$(limbmpc_missing_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_RENDER_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}" | awk 'NF && !seen[$0]++' | xargs)
 missing_test=$(limbmpc_missing_packages "${LIMBMPC_TEST_PACKAGES[@]}" | xargs)
 
 git clone --quiet --no-hardlinks "$repo" "$clone"
@@ -40,7 +40,7 @@ run() {
   t0=$(date +%s.%N)
   ( cd "$clone" && TIMEFORMAT='%U %S' && { time CCACHE_DISABLE=1 "$@" > "$scratch/$name.log" 2>&1; } 2> "$scratch/$name.cpu" ) || status=$?
   t1=$(date +%s.%N)
-  printf -v "${name}_wall" '%.0f' "$(echo "$t1 - $t0" | bc -l)"
+  printf -v "${name}_wall" "%.0f" "$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')"
   printf -v "${name}_cpu" '%.0f' "$(awk '{print $1 + $2}' "$scratch/$name.cpu" 2>/dev/null || echo 0)"
   printf -v "${name}_status" '%s' "$status"
   printf -v "${name}_load" '%s' "$before before, $(load) after"
