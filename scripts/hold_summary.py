@@ -33,7 +33,11 @@ def main(out, dst=None):
             if not os.path.exists(os.path.join(trial, "summary.json")):
                 continue
             s = json.load(open(os.path.join(trial, "summary.json")))
-            achieved, dev, p2p, dur = hold_stats(trial)
+            reached_lower, dev, p2p, dur = hold_stats(trial)
+            # The trial's own verdict: a hold that ran into its time cap also
+            # goes on to the lowering, so reaching it does not mean it held.
+            # (Trials older than the held_goal metric: reaching the lowering.)
+            achieved = s.get("held_goal", reached_lower)
             table.append({
                 "variant": variant, "goal": goal, "success": s["success"], "failure": s["failure"],
                 "hold_achieved": achieved, "hold_max_dev": dev, "hold_shank_p2p": p2p, "hold_seconds": dur,
