@@ -10,8 +10,9 @@
 # results/robustness_filter/runs) are left out,
 # and so is each study's README.md (it quotes commits and wall times; that it
 # is the one its files give is scripts/check_reports.sh's check),
-# and the git_commit, git_dirty, commits and physics_us_per_step entries of
-# JSON and CSV files are taken out before comparing. Lists what differs
+# and the git_commit, git_dirty, commits, physics_us_per_step, wall_seconds
+# and limbmpc_commit entries of JSON and CSV files are taken out before
+# comparing. Lists what differs
 # (files, then the first differing numbers of each) and exits 1 if anything
 # does, 2 for a study that could not be run.
 #   scripts/check_results.sh [STUDY...]   (default: every study; scripts/studies.sh lists them)
@@ -60,7 +61,8 @@ for study in "$@"; do
         --label-a committed --label-b fresh --details 8 \
         --skip-file timing.csv --skip-file cost.md --skip-file wall_time.json --skip-file wall_time.txt \
         --skip-file provenance.yaml --skip-file README.md --skip-dir processes --skip-dir runs \
-        --skip-key git_commit --skip-key git_dirty --skip-key commits --skip-key physics_us_per_step; then
+        --skip-key git_commit --skip-key git_dirty --skip-key commits --skip-key physics_us_per_step \
+        --skip-key wall_seconds --skip-key limbmpc_commit; then
       [ "$status" -eq 0 ] && status=1
     fi
   done

@@ -6,7 +6,7 @@
 # results/python/: ars/learning_curve.csv and policy.json, goals25/ (each
 # controller's summary.csv and their comparison), the plots and README.md,
 # the report, written from those files. The run folders (per-trial
-# steps.csv) stay in runs/python_baseline/, not in results/.
+# steps.csv) go to results/python/runs/, which git ignores.
 #   scripts/python_baseline.sh            # the budget below
 #   ARS_ARGS="--iterations 4" scripts/python_baseline.sh   # a quicker look
 set -euo pipefail
@@ -16,7 +16,11 @@ limbmpc_study_setup
 cmake --build build -j"$(nproc)" --target limbmpc_python
 
 out=$(limbmpc_results_dir)/python
-runs=runs/python_baseline
+# The run folders beside the results, git-ignored, so that a run into a
+# scratch folder (scripts/check_results.sh python) starts from nothing.
+runs=$out/runs
+mkdir -p "$runs"
+printf 'runs/\n' > "$out/.gitignore"
 export PYTHONPATH=$PWD/build/python
 py=/usr/bin/python3
 start=$(date +%s)
