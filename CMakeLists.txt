@@ -64,7 +64,13 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 add_library(EGL::EGL ALIAS OpenGL::EGL)
-find_package(glfw3 3.3 REQUIRED)  # limbmpc view's window
+# limbmpc view's window. Optional: the reproduction and the studies do not
+# open windows (scripts/reproduce.sh does not install it); without it
+# `limbmpc view` says what to install.
+find_package(glfw3 3.3 QUIET)
+if(NOT glfw3_FOUND)
+  message(STATUS "limbmpc: GLFW not found: limbmpc view is not built in (Debian: apt-get install libglfw3-dev)")
+endif()
 # Debian ships NLopt's C and C++ configs under one package name; take the C++ one.
 if(NOT NLopt_DIR AND EXISTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx/NLoptConfig.cmake)
   set(NLopt_DIR /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)

@@ -28,7 +28,7 @@ cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)
 mem=$(awk '/^MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo)
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 missing_study=$(limbmpc_missing_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_RENDER_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}" | awk 'NF && !seen[$0]++' | xargs)
-missing_test=$(limbmpc_missing_packages "${LIMBMPC_TEST_PACKAGES[@]}" | xargs)
+missing_test=$(limbmpc_missing_packages "${LIMBMPC_VIEWER_PACKAGES[@]}" "${LIMBMPC_PYTHON_PACKAGES[@]}" "${LIMBMPC_TEST_PACKAGES[@]}" | awk 'NF && !seen[$0]++' | xargs)
 
 git clone --quiet --no-hardlinks "$repo" "$clone"
 

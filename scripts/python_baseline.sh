@@ -13,6 +13,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/packages.sh
 limbmpc_study_setup
+limbmpc_ensure_packages "${LIMBMPC_PYTHON_PACKAGES[@]}"
+cmake -S . -B build -DLIMBMPC_BUILD_PYTHON=ON > /dev/null  # the studies' build/ leaves it out
 cmake --build build -j"$(nproc)" --target limbmpc_python
 
 out=$(limbmpc_results_dir)/python

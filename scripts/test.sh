@@ -9,7 +9,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/lib/packages.sh
 
 limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_RENDER_PACKAGES[@]}" \
-  "${LIMBMPC_TEST_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
+  "${LIMBMPC_VIEWER_PACKAGES[@]}" "${LIMBMPC_PYTHON_PACKAGES[@]}" "${LIMBMPC_TEST_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
 limbmpc_build build
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 scripts/check_results.sh paper

@@ -49,10 +49,19 @@ set_source_files_properties(sim/clearance.cpp experiment/sweep/runner.cpp cli/cm
 
 # Rendering apart (EGL off-screen, GLFW windows, libpng; ffmpeg as a child
 # process), so that the physics and the experiment link none of it.
+# The window (limbmpc view) only where GLFW is installed; elsewhere
+# render_viewer_absent.cpp's run_viewer says what to install.
+if(glfw3_FOUND)
+  set(LIMBMPC_VIEWER_SOURCE sim/render_viewer.cpp)
+  set(LIMBMPC_VIEWER_LIBRARY glfw)
+else()
+  set(LIMBMPC_VIEWER_SOURCE sim/render_viewer_absent.cpp)
+  set(LIMBMPC_VIEWER_LIBRARY)
+endif()
 limbmpc_library(limbmpc_render
   SOURCES sim/render_egl.cpp sim/render_scene.cpp sim/render_frames.cpp sim/png_file.cpp sim/render.cpp
-          sim/render_video.cpp sim/playback.cpp sim/render_viewer.cpp
-  DEPS limbmpc_sim limbmpc_common PNG::PNG EGL::EGL glfw)
+          sim/render_video.cpp sim/playback.cpp ${LIMBMPC_VIEWER_SOURCE}
+  DEPS limbmpc_sim limbmpc_common PNG::PNG EGL::EGL ${LIMBMPC_VIEWER_LIBRARY})
 
 # experiment/ in three parts: the config (keys, bodies, tissue, scene
 # source), the protocol of one trial (world, placement, holds, paths,

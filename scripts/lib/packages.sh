@@ -12,9 +12,13 @@ LIMBMPC_BUILD_PACKAGES=(
   libmujoco-dev libqhull-dev          # MuJoCo 2.2.2; its CMake config names qhull's headers
   libeigen3-dev libnlopt-cxx-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libpng-dev libegl-dev libgl-dev     # off-screen rendering (limbmpc render, filmstrip, video)
-  libglfw3-dev                        # limbmpc view's window (linked into limbmpc)
-  pybind11-dev python3-dev python3-numpy  # the Python module (import limbmpc), for /usr/bin/python3
 )
+# limbmpc view's window (GLFW, linked into limbmpc when it is installed):
+# for scripts/test.sh, which tests it; the studies open no window.
+LIMBMPC_VIEWER_PACKAGES=(libglfw3-dev)
+# The Python module (import limbmpc), for /usr/bin/python3: scripts/test.sh
+# and scripts/python_baseline.sh.
+LIMBMPC_PYTHON_PACKAGES=(pybind11-dev python3-dev python3-numpy)
 # What limbmpc render and filmstrip run on: Mesa's EGL and its software renderer.
 LIMBMPC_RENDER_PACKAGES=(libegl-mesa0 libgl1-mesa-dri)
 # The ctest suite: GoogleTest; ffmpeg for limbmpc video's tests (H.264,
@@ -73,7 +77,7 @@ limbmpc_configure() {
 # limbmpc, the tests, the benchmarks and the study programs.
 limbmpc_build() {
   local dir=${1:-build}
-  local all=(-DLIMBMPC_BUILD_TESTS=ON -DLIMBMPC_BUILD_BENCHMARKS=ON -DLIMBMPC_BUILD_STUDY=ON)
+  local all=(-DLIMBMPC_BUILD_TESTS=ON -DLIMBMPC_BUILD_BENCHMARKS=ON -DLIMBMPC_BUILD_STUDY=ON -DLIMBMPC_BUILD_PYTHON=ON)
   limbmpc_configure "$dir" "${all[@]}"
   cmake -S . -B "$dir" "${all[@]}" > /dev/null  # a folder a study configured gets them too
   cmake --build "$dir" -j"$(nproc)"
@@ -90,7 +94,8 @@ limbmpc_results_dir() {
 # tests, benchmarks and study programs: their GoogleTest is not installed).
 limbmpc_study_setup() {
   limbmpc_ensure_packages "${LIMBMPC_BUILD_PACKAGES[@]}" "${LIMBMPC_RENDER_PACKAGES[@]}" "${LIMBMPC_PLOT_PACKAGES[@]}"
-  limbmpc_configure build -DLIMBMPC_BUILD_TESTS=OFF -DLIMBMPC_BUILD_BENCHMARKS=OFF -DLIMBMPC_BUILD_STUDY=OFF
+  limbmpc_configure build -DLIMBMPC_BUILD_TESTS=OFF -DLIMBMPC_BUILD_BENCHMARKS=OFF -DLIMBMPC_BUILD_STUDY=OFF \
+    -DLIMBMPC_BUILD_PYTHON=OFF
   cmake --build build -j"$(nproc)" --target limbmpc
 }
 
