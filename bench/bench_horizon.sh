@@ -21,7 +21,7 @@ load_after=$(cut -d' ' -f1-3 /proc/loadavg)
   echo
   echo "- commit: $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- src bench || echo ' (with uncommitted changes)')"
   echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(uname -sr)"
-  echo "- load average (1, 5, 15 min) before: $load_before; after: $load_after (a shared machine: other builds ran meanwhile)"
+  echo "- load average (1, 5, 15 min) before: $load_before; after: $load_after (timings move with it)"
   echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC')"
   echo
   cat "$tmp"
