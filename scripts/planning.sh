@@ -9,7 +9,9 @@
 # results/planning/README.md from those files.
 #   scripts/planning.sh [SCENARIO | SCENARIO/CONTROLLER ...]
 # Scenarios (configs/planning_<scenario>.yaml): passive (8 trials), table1_30
-# (18), edge (17), arm (20). Resumable: rerun to finish an interrupted run.
+# (18), edge (17), arm (20), dense (the dense leg map, 134 goals), and
+# population (configs/population.yaml as it is: 108 trials, six bodies with
+# and without passive moments). Resumable: rerun to finish an interrupted run.
 # With no arguments every scenario with every controller, most important
 # first (PRIORITY below): the order it was run in, on a machine shared by
 # five agents, until the time ran out (results/planning/README.md lists
@@ -39,7 +41,7 @@ PRIORITY=(
   table1_30/horizon3 table1_30/horizon10 table1_30/horizon5_relin passive/paper_mpc passive/adaptive
   edge/paper_mpc passive/combined edge/horizon10 edge/horizon5_relin arm/horizon3 arm/horizon10 arm/horizon5_relin
   edge/horizon3 edge/adaptive passive/tracking_mpc passive/horizon3 passive/horizon5 passive/horizon10
-  passive/horizon5_relin
+  passive/horizon5_relin dense population
 )
 [ $# -eq 0 ] && set -- "${PRIORITY[@]}"
 
@@ -47,6 +49,7 @@ start=$(date +%s)
 for arg in "$@"; do
   scenario=${arg%%/*}
   config=configs/planning_$scenario.yaml
+  [ "$scenario" = population ] && config=configs/population.yaml
   [ -f "$config" ] || { echo "unknown scenario: $scenario" >&2; exit 2; }
   for entry in "${controllers[@]}"; do
     name=${entry%%|*}

@@ -23,6 +23,9 @@ SCENARIOS = [
     ("table1_30", "Table I's nine settings with +-30 % mass/length model error, Goals 1, 2"),
     ("edge", "the dense leg map's straight-knee edge (17 goals, configs/planning_edge.yaml)"),
     ("arm", "the arm's goal map (20 goals, 1 N force floor)"),
+    ("dense", "the dense leg map (134 goals, configs/planning_dense.yaml; unreachable ones not run)"),
+    ("population", "six bodies x passive moments none / healthy / stiff x the model with and without them, "
+                   "Goals 1-3 (configs/population.yaml, 108 trials)"),
 ]
 DESCRIPTION = {
     "paper_mpc": "the paper's one-step MPC",
@@ -194,7 +197,7 @@ def main(root):
         # The adaptive controllers' estimates against the truth, where it is known.
         for c in ("adaptive", "combined"):
             rows = [r for r in runs.get((scenario, c), []) if r.get("est_mass")]
-            if not rows or scenario in ("edge", "arm"):
+            if not rows or scenario in ("edge", "arm", "dense", "population"):
                 continue
             lines += [f"Estimates of `{c}` at the end of each trial (factor on the configured model; truth in brackets):",
                       "", "| trial | mass | length | passive | stiffness |", "|---|---|---|---|---|"]

@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: 5de1b30ff150cfc80bf4e045b13a66ba840b0769
+git_commit: 3223cf5203577ecc9a0d2354d1e0d9bc9c222818
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 7071
+pid: 27423
 threads: 2
 shard: 0/1
 sweep_hash: cfce81c56339cc13
 trials: 8
-started: 2026-12-21T18:52:11Z
-ended: 2026-12-21T18:52:36Z
+started: 2026-12-23T17:21:18Z
+ended: 2026-12-23T17:21:21Z

@@ -1,13 +1,13 @@
 limbmpc_version: 0.1.0
-git_commit: 5de1b30ff150cfc80bf4e045b13a66ba840b0769
+git_commit: 3223cf5203577ecc9a0d2354d1e0d9bc9c222818
 git_dirty: false
 mujoco_version: 2.2.2
 compiler: "12.2.0"
 host: vm
-pid: 5328
+pid: 27406
 threads: 2
 shard: 0/1
 sweep_hash: 771f5b5b5beeb7f8
 trials: 18
-started: 2026-12-21T18:50:04Z
-ended: 2026-12-21T18:51:01Z
+started: 2026-12-23T17:21:04Z
+ended: 2026-12-23T17:21:11Z

@@ -1,0 +1,13 @@
+limbmpc_version: 0.1.0
+git_commit: 3223cf5203577ecc9a0d2354d1e0d9bc9c222818
+git_dirty: false
+mujoco_version: 2.2.2
+compiler: "12.2.0"
+host: vm
+pid: 27568
+threads: 2
+shard: 0/1
+sweep_hash: 98b58204fffe7310
+trials: 134
+started: 2026-12-23T17:23:44Z
+ended: 2026-12-23T17:24:31Z

@@ -1,0 +1,81 @@
+# limbmpc resolved config: the base config with every default, then the sweep section.
+scene:
+  model: ""
+  timestep: 0.001
+  paddle_hinge_damping: 20
+  noslip_iterations: -1
+controller:
+  type: "adaptive_mpc"
+  rate_hz: 3
+  weights: {alpha: 5e+09, beta: 500, gamma: 1}
+  limits:
+    hip: [-0.785, 2.051]
+    knee: [-1.824, -0.01]
+    step: 0.01
+    mu: 0.15
+    f_break: 5
+    f_discomfort: 150
+  solver: active_set
+  soft_mode: true
+  geometric_stiffness: false
+  velocity_gain: 3
+  infeasible_streak: 45
+sensing:
+  angle_noise: 0
+  force_noise: 0
+  angle_bias: []
+  force_bias: []
+  latency: 0
+  force_filter_hz: 0
+  seed: 1
+protocol:
+  start: [0.2, -0.1]
+  goal: [0.628, 0.385]
+  q_step: 0.01
+  q_thresh: 0.05
+  q_thresh_goal: 0.01
+  hold_time: 5
+  settle_time: 2
+  speed: 0.017
+  cap_factor: 3
+  path: planned
+  clearance_margin: 0.01
+  skip_unreachable: true
+metrics:
+  max_slip: 0.015
+  lost_contact_time: 1
+human:
+  preset: paper_ragdoll
+  passive_moments: none
+  passive_scale: 1
+leg:
+  gravity: 9.81
+  # links: the person's nominal leg (human)
+paddles:
+  - {link: "thigh", distance: 0.2, stiffness: 1000, damping: 600}
+  - {link: "shank", distance: 0.198, stiffness: 1000, damping: 600}
+model:
+  gravity_form: paper_eq20
+  mass_scale: 1
+  length_scale: 1
+  passive_moments: human
+  # passive_scale: human.passive_scale
+sweep:
+  goals:
+    - {name: t0.3_s0.2, q: [0.3, 0.2]}
+    - {name: t0.3_s0.1, q: [0.3, 0.1]}
+    - {name: t0.4_s0.3, q: [0.4, 0.3]}
+    - {name: t0.4_s0.2, q: [0.4, 0.2]}
+    - {name: t0.5_s0.4, q: [0.5, 0.4]}
+    - {name: t0.5_s0.3, q: [0.5, 0.3]}
+    - {name: t0.6_s0.5, q: [0.6, 0.5]}
+    - {name: t0.6_s0.4, q: [0.6, 0.4]}
+    - {name: t0.7_s0.6, q: [0.7, 0.6]}
+    - {name: t0.7_s0.5, q: [0.7, 0.5]}
+    - {name: t0.785_s0.7, q: [0.785, 0.7]}
+    - {name: t0.8_s0.7, q: [0.8, 0.7]}
+    - {name: t0.8_s0.6, q: [0.8, 0.6]}
+    - {name: t0.9_s0.8, q: [0.9, 0.8]}
+    - {name: t0.9_s0.7, q: [0.9, 0.7]}
+    - {name: t1.0_s0.9, q: [1.0, 0.9]}
+    - {name: t1.0_s0.8, q: [1.0, 0.8]}
