@@ -10,15 +10,17 @@
 # results/robustness_filter/runs) are left out,
 # and so is each study's README.md (it quotes commits and wall times; that it
 # is the one its files give is scripts/check_reports.sh's check),
-# and the git_commit, git_dirty, commits, physics_us_per_step, wall_seconds
-# and limbmpc_commit entries of JSON and CSV files are taken out before
-# comparing. Lists what differs
+# and the git_commit, git_dirty, commits, physics_us_per_step, wall_seconds,
+# limbmpc_commit, overhead and solve_*_s entries of JSON and CSV files (commits
+# and timings) are taken out before comparing; so is planning's
+# last_run_seconds.txt. Lists what differs
 # (files, then the first differing numbers of each) and exits 1 if anything
 # does, 2 for a study that could not be run.
 #   scripts/check_results.sh [STUDY...]   (default: every study; scripts/studies.sh lists them)
 # The scratch folder is removed when everything matches, else kept and named
 # (LIMBMPC_CHECK_DIR chooses it). hold_study compares only the trials
-# results/hold_study/trials holds (a selection of what hold_study.sh makes).
+# results/hold_study/trials holds (a selection of what hold_study.sh makes),
+# planning only the files results/planning holds (not the per-trial folders).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/lib/packages.sh
@@ -56,13 +58,16 @@ for study in "$@"; do
     # hold_study's check regenerates its trials only (the analytic files are
     # study/hold_map's): the committed trials against the fresh ones.
     [ "$study" = hold_study ] && { f=hold_study/trials; only=(--only-in-a); }
+    # planning commits each run's summaries, not its per-trial folders.
+    [ "$study" = planning ] && only=(--only-in-a)
     echo "-- results/$f against the fresh run"
     if ! /usr/bin/python3 scripts/lib/compare_trees.py "results/$f" "$scratch/$f" "${only[@]}" \
         --label-a committed --label-b fresh --details 8 \
-        --skip-file timing.csv --skip-file cost.md --skip-file wall_time.json --skip-file wall_time.txt \
+        --skip-file timing.csv --skip-file cost.md --skip-file last_run_seconds.txt --skip-file wall_time.json --skip-file wall_time.txt \
         --skip-file provenance.yaml --skip-file README.md --skip-dir processes --skip-dir runs \
         --skip-key git_commit --skip-key git_dirty --skip-key commits --skip-key physics_us_per_step \
-        --skip-key wall_seconds --skip-key limbmpc_commit; then
+        --skip-key wall_seconds --skip-key limbmpc_commit \
+        --skip-key overhead --skip-key solve_median_s --skip-key solve_p99_s --skip-key solve_max_s; then
       [ "$status" -eq 0 ] && status=1
     fi
   done

@@ -3,7 +3,7 @@
 
 # Every study, by the name of its results/ folder (population also writes
 # population_bmi30/; a name of either runs scripts/population.sh).
-LIMBMPC_STUDIES=(paper beyond ablations robustness population arm hold_study limbs tissue robustness_filter python)
+LIMBMPC_STUDIES=(paper beyond ablations robustness population arm hold_study limbs tissue robustness_filter python planning)
 
 # limbmpc_study_folders STUDY: the results/ folders STUDY's script writes.
 limbmpc_study_folders() {
@@ -16,7 +16,7 @@ limbmpc_study_folders() {
 # limbmpc_study_known STUDY: exit 0 for a study name.
 limbmpc_study_known() {
   case $1 in
-    paper | beyond | ablations | robustness | population | population_bmi30 | arm | hold_study | limbs | tissue | robustness_filter | python) return 0 ;;
+    paper | beyond | ablations | robustness | population | population_bmi30 | arm | hold_study | limbs | tissue | robustness_filter | python | planning) return 0 ;;
     *) return 1 ;;
   esac
 }
@@ -34,7 +34,12 @@ limbmpc_run_study() {
     limbs) scripts/limbs.sh ;;
     tissue) scripts/tissue.sh ;;
     robustness_filter) scripts/robustness_filter.sh ;;
-    python) scripts/python_baseline.sh ;;  # about 16 min: trains the ARS policy, then 50 trials
+    python) scripts/python_baseline.sh ;;  # trains the ARS policy, then 50 trials: 2 min on an idle machine
+    # 48 runs, about 20 min on an idle machine; planning.sh does not build.
+    planning)
+      (source scripts/lib/packages.sh && limbmpc_study_setup)
+      scripts/planning.sh
+      ;;
     # The trials of results/hold_study/README.md that
     # results/hold_study/trials holds (paper_mpc and velocity_mpc); the
     # script does not build, so build/limbmpc first.
