@@ -3,7 +3,8 @@
 # build folder configured by scripts/lib/packages.sh's limbmpc_configure
 # (Ninja when present, Release), the compiler cache off (CCACHE_DISABLE=1):
 #   1. what scripts/reproduce.sh builds: the `limbmpc` target, with the
-#      tests, benchmarks and study programs off;
+#      tests, benchmarks, study programs and Python module off (the viewer is
+#      in it here: this machine has test.sh's GLFW);
 #   2. what scripts/test.sh builds: everything (limbmpc, the Python module,
 #      the tests, the benchmarks, the study programs).
 # Each from an empty folder, timed (wall, and the CPU of every compiler and
@@ -39,7 +40,7 @@ timed() {
 echo "| clean build (configure + build, -j$(nproc)) | wall | CPU (user + sys) |"
 echo "|---|---|---|"
 timed "\`limbmpc\` (scripts/reproduce.sh's build)" "$scratch/limbmpc" limbmpc \
-  -DLIMBMPC_BUILD_TESTS=OFF -DLIMBMPC_BUILD_BENCHMARKS=OFF -DLIMBMPC_BUILD_STUDY=OFF
+  -DLIMBMPC_BUILD_TESTS=OFF -DLIMBMPC_BUILD_BENCHMARKS=OFF -DLIMBMPC_BUILD_STUDY=OFF -DLIMBMPC_BUILD_PYTHON=OFF
 timed "everything (scripts/test.sh's build)" "$scratch/all" all \
   -DLIMBMPC_BUILD_TESTS=ON -DLIMBMPC_BUILD_BENCHMARKS=ON -DLIMBMPC_BUILD_STUDY=ON
 echo

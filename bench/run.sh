@@ -8,7 +8,8 @@
 #       scene (bench_scene), render (bench_render), sweep (bench_sweep.sh),
 #       sweep_arm (bench_sweep.sh ... arm), sweep_three_paddles, sweep_three_links
 #       (bench_sweep.sh ... three_paddles|three_links), video (bench_video.sh),
-#       build_clean (bench_build.sh: clean builds in folders of its own, no BUILD_DIR).
+#       build_clean (bench_build.sh: clean builds in temporary folders of its own;
+#       `bench/run.sh build_clean build DIR` keeps them in DIR).
 # BUILD_DIR (default build) must hold the benchmarks
 # (-DLIMBMPC_BUILD_BENCHMARKS=ON; scripts/test.sh's build/ has them) for the
 # C++ ones. ARGS go to the benchmark. LIMBMPC_BENCH_DIR overrides results/bench.
@@ -32,7 +33,7 @@ case $name in
   sweep_three_links) cmd=(bash bench/bench_sweep.sh "$build" three_links "$@") ;;
   video) cmd=(bash bench/bench_video.sh "$build" "$@") ;;
   build_clean)
-    [ "$build" = build ] || { echo "bench/run.sh: build_clean builds into its own folders; it takes no BUILD_DIR" >&2; exit 2; }
+    [ "$build" = build ] || { echo "bench/run.sh: build_clean builds into its own folders (BUILD_DIR must be build; a folder for them after it)" >&2; exit 2; }
     cmd=(bash bench/bench_build.sh "$@") ;;
   *) echo "bench/run.sh: unknown benchmark '$name' (qp, qp_synthetic, sim, scene, render, sweep, sweep_arm, sweep_three_paddles, sweep_three_links, video, build_clean)" >&2; exit 2 ;;
 esac

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The planning study (issue "Plan ahead and learn the person", docs/planning.md):
-# eight controllers on four scenarios, each pair one run folder
+# eight controllers on six scenarios, each pair one run folder
 #   results/planning/<scenario>/<controller>/
 # (summary.csv, timing.csv, table.md, manifest; the per-trial folders are not
 # committed: results/planning/.gitignore), then scripts/planning_report.py
@@ -12,16 +12,25 @@
 # (18), edge (17), arm (20), dense (the dense leg map, 134 goals), and
 # population (configs/population.yaml as it is: 108 trials, six bodies with
 # and without passive moments). Resumable: rerun to finish an interrupted run.
-# With no arguments every scenario with every controller, most important
-# first (PRIORITY below): the order it was run in, on a machine shared by
-# five agents, until the time ran out (results/planning/README.md lists
-# what has been run).
+# With no arguments every scenario with every controller (48 runs, about
+# 20 min on an idle 2-core machine), most important first (PRIORITY below;
+# results/planning/README.md lists any run that is missing).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 out=${LIMBMPC_RESULTS_DIR:-results}/planning
 jobs=${LIMBMPC_JOBS:-2}
 bin=${LIMBMPC_BIN:-build/limbmpc}  # a copy of the binary keeps a long run safe from rebuilds
 [ -x "$bin" ] || { echo "$bin is missing: build it first" >&2; exit 2; }
+mkdir -p "$out"
+cat > "$out/.gitignore" <<'GITIGNORE'
+# Per-trial folders (steps.csv and friends, ~40 kB a trial) stay out of git:
+# scripts/planning_report.py keeps what the README needs of them in each
+# run's trials_brief.csv. Rerun scripts/planning.sh to regenerate them.
+*/*/trials/
+*/*/processes/
+*/*/*.lock
+*/*/.locks/
+GITIGNORE
 
 # name | --set overrides (space-separated key=value)
 controllers=(

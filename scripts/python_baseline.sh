@@ -21,6 +21,9 @@ out=$(limbmpc_results_dir)/python
 # The run folders beside the results, git-ignored, so that a run into a
 # scratch folder (scripts/check_results.sh python) starts from nothing.
 runs=$out/runs
+# Fresh every time: the trials' resume key is the config, not the policy,
+# so trials of an earlier policy must not be kept.
+rm -rf "$runs"
 mkdir -p "$runs"
 printf 'runs/\n' > "$out/.gitignore"
 export PYTHONPATH=$PWD/build/python

@@ -2,7 +2,9 @@
 # Runs every study script, one after the other, into results/ (or
 # $LIMBMPC_RESULTS_DIR): scripts/reproduce.sh (paper), goal_map.sh (beyond),
 # ablations.sh, robustness.sh, population.sh (population, population_bmi30),
-# arm.sh and hold_study.sh (hold_study/trials, the controllers' trials).
+# arm.sh, hold_study.sh (hold_study/trials, the controllers' trials),
+# limbs.sh, tissue.sh, robustness_filter.sh, python_baseline.sh (python) and
+# planning.sh (scripts/lib/studies.sh lists them).
 # scripts/check_results.sh [STUDY...] regenerates them into a scratch
 # folder and compares with the committed results/ instead.
 #   scripts/studies.sh [STUDY...]     (default: all of them)

@@ -3,8 +3,11 @@
 
 # Each set-up script installs what it builds and runs, no more:
 #   studies (reproduce.sh, goal_map.sh, ...): BUILD RENDER PLOT, build/limbmpc only
-#   test.sh: BUILD RENDER PLOT TEST, everything (and scripts/check_results.sh paper)
-# Build limbmpc (the command, its renderer and viewer included). Ninja is the
+#     (python_baseline.sh adds PYTHON and the Python module)
+#   test.sh: BUILD RENDER VIEWER PYTHON TEST PLOT, everything (then
+#     scripts/check_results.sh paper and scripts/check_reports.sh)
+# Build limbmpc (the command and its off-screen renderer; the viewer when
+# VIEWER's GLFW is installed). Ninja is the
 # generator (limbmpc_configure), so no make; no find_package of this build or
 # of its libraries' CMake files uses pkg-config. git records the commit.
 LIMBMPC_BUILD_PACKAGES=(

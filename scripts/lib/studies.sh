@@ -37,15 +37,14 @@ limbmpc_run_study() {
     python) scripts/python_baseline.sh ;;  # trains the ARS policy, then 50 trials: 2 min on an idle machine
     # 48 runs, about 20 min on an idle machine; planning.sh does not build.
     planning)
-      (source scripts/lib/packages.sh && limbmpc_study_setup)
-      scripts/planning.sh
+      (source scripts/lib/packages.sh && limbmpc_study_setup) && scripts/planning.sh
       ;;
     # The trials of results/hold_study/README.md that
     # results/hold_study/trials holds (paper_mpc and velocity_mpc); the
     # script does not build, so build/limbmpc first.
     hold_study)
-      (source scripts/lib/packages.sh && limbmpc_study_setup)
-      scripts/hold_study.sh "$(limbmpc_results_dir)/hold_study/trials" controllers
+      (source scripts/lib/packages.sh && limbmpc_study_setup) &&
+        scripts/hold_study.sh "$(limbmpc_results_dir)/hold_study/trials" controllers
       ;;
     *) echo "unknown study: $1 (known: ${LIMBMPC_STUDIES[*]} population_bmi30)" >&2; return 2 ;;
   esac
