@@ -6,8 +6,8 @@
 # records the commit, the host, the date or the time taken: timing.csv,
 # cost.md (the arm's overheads, from timing.csv), wall_time.json,
 # wall_time.txt, provenance.yaml, processes/ and runs/ (a
-# study's uncommitted run folders: results/limbs/runs, results/tissue/runs and
-# results/robustness_filter/runs) are left out,
+# study's uncommitted run folders: results/limbs/runs, results/tissue/runs,
+# results/robustness_filter/runs and results/python/runs) are left out,
 # and so is each study's README.md (it quotes commits and wall times; that it
 # is the one its files give is scripts/check_reports.sh's check),
 # and the git_commit, git_dirty, commits, physics_us_per_step, wall_seconds,
