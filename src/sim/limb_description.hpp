@@ -73,6 +73,12 @@ struct LimbDescription {
 
   int link_count() const { return static_cast<int>(links.size()); }
   int paddle_count() const { return static_cast<int>(paddles.size()); }
+  // The MPC's range of each joint (Eq. 10), in link order.
+  std::vector<std::pair<double, double>> joint_limits() const {
+    std::vector<std::pair<double, double>> out;
+    for (const LinkDescription& l : links) out.push_back(l.limits);
+    return out;
+  }
   // The index of the link named `name`, or -1.
   int link_index(const std::string& link_name) const;
   std::vector<std::string> link_names() const;

@@ -8,16 +8,16 @@ limbmpc=$1 trial=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-# A limbmpc configured without GLFW has no window to test (it says so).
-if env -u DISPLAY -u WAYLAND_DISPLAY "$limbmpc" view "$trial" --quit-after 0 2>"$tmp/err" >/dev/null || true; grep -q "built without GLFW" "$tmp/err"; then
-  echo "SKIP: this limbmpc was built without GLFW (Debian: apt-get install libglfw3-dev, then rebuild)"
-  exit 77
-fi
-# No display at all: a clear error, exit 1, before any window.
+# No display at all: a clear error, exit 1, before any window. (A limbmpc
+# configured without GLFW has no window to test, and says so.)
 if env -u DISPLAY -u WAYLAND_DISPLAY "$limbmpc" view "$trial" --quit-after 0 2>"$tmp/err"; then
   echo "FAIL: view without a display succeeded" >&2; exit 1
 else
   rc=$?
+  if grep -q "built without GLFW" "$tmp/err"; then
+    echo "SKIP: this limbmpc was built without GLFW (Debian: apt-get install libglfw3-dev, then rebuild)"
+    exit 77
+  fi
   [ "$rc" -eq 1 ] || { echo "FAIL: view without a display exited $rc, not 1" >&2; cat "$tmp/err" >&2; exit 1; }
   grep -q "display" "$tmp/err" || { echo "FAIL: no word about the display:" >&2; cat "$tmp/err" >&2; exit 1; }
 fi

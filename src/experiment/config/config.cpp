@@ -534,7 +534,7 @@ const sim::LimbDescription& limb_description(const Config& config) {
 
 mpc::MpcParams limb_mpc_params(const sim::LimbDescription& limb) {
   mpc::MpcParams params;
-  for (const auto& l : limb.links) params.limits.joint.push_back(l.limits);
+  params.limits.joint = limb.joint_limits();
   return params;
 }
 
@@ -547,7 +547,7 @@ LimbDefaults limb_defaults(const std::string& limb) {
     out.paddles.push_back({p.link, p.distance, p.stiffness, p.damping, p.radius, p.label, p.pitch_stiffness});
   out.start = d->start;
   out.goal = d->goal;
-  for (const auto& l : d->links) out.joint_limits.push_back(l.limits);
+  out.joint_limits = d->joint_limits();
   return out;
 }
 
